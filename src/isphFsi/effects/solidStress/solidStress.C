@@ -23,6 +23,7 @@ Foam::sphEffects::solidStress::solidStress
 :
     sphEffect(name, dict, materials),
     G_(materials.size(), 0.0),
+    Keos_(materials.size(), 0.0),
     artificial_(materials.size(), false),
     epsilon_(materials.size(), 0.0),
     n_(materials.size(), 4.0),
@@ -32,6 +33,7 @@ Foam::sphEffects::solidStress::solidStress
     forAll(materials, i)
     {
         G_[i] = materials[i].shearModulus();
+        if (materials.explicitPressure()[i]) Keos_[i] = materials.bulk()[i];
         const sphMaterials::hypoelasticSolid* s =
             dynamic_cast<const sphMaterials::hypoelasticSolid*>(&materials[i]);
         if (s)
@@ -105,7 +107,8 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
 {
     os  << "solidStress: deviatoric stress of the hypoelastic solids"
         << " (Jaumann rate, eqs. 6-8; divergence with artificial stress,"
-        << " eq. 27), built because the scene has a solid; velocity"
+        << " eq. 27; explicit pressure of the solids with pressureModel"
+        << " equationOfState), built because the scene has a solid; velocity"
         << " gradient " << (correct_ ? "kernel-corrected" : "uncorrected");
 }
 
@@ -125,6 +128,7 @@ void Foam::sphEffects::solidStress::updateState
     const labelList& mat = particles.material();
     const vectorField& U = particles.U();
     symmTensorField& S = particles.S();
+    scalarField& p = particles.p();
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -148,6 +152,7 @@ void Foam::sphEffects::solidStress::updateState
             gradU = gradU & kernelCorrection(M, nDim).T();
         }
         S[i] += dt*jaumannRate(S[i], gradU, G_[mat[i]]);
+        p[i] -= dt*Keos_[mat[i]]*tr(gradU);
     }
 }
 
@@ -214,7 +219,7 @@ Foam::scalar Foam::sphEffects::solidStress::maxDeltaT
     scalar c2 = 0;
     forAll(G_, i)
     {
-        c2 = max(c2, 4*G_[i]/(3*materials_.rho0()[i]));
+        c2 = max(c2, (4*G_[i]/3 + Keos_[i])/materials_.rho0()[i]);
     }
     return c2 > 0 ? factor_*h/Foam::sqrt(c2) : GREAT;
 }

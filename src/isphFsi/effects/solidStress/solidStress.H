@@ -12,14 +12,17 @@ Description
         (the kernel-gradient correction of Bonet & Lok 1999, option
         gradientCorrection, default on)
             S^{n+1}    = S^n + dt [2 G dev(symm grad u) + S omega^T + omega S]
+            p^{n+1}    = p^n - dt K tr(grad u)
+        (the pressure only for pressureModel equationOfState);
       - acceleration of solid particles (eq. 27 with artificial stress):
             T_a = sum_b m_b (S_a/rho_a^2 + S_b/rho_b^2 + R_ab f_ab^n) . grad_a W_ab
         over solid neighbours, R_ab = R_a + R_b, f_ab = W_ab / W(dx)
         (eq. 20 as corrected), R_a from the principal total stresses
         sigma = -p I + S (eqs. 21-24 as corrected): R = -epsilon sigma/rho^2
         for principal sigma > 0 (tension), else 0;
-      - time-step bound dt <= factor h / c, c = sqrt(4 G / (3 rho)) the
-        speed of the explicit deviatoric waves (factor 0.25 by default).
+      - time-step bound dt <= factor h / c, c = sqrt((K_e + 4 G/3) / rho)
+        the speed of the explicit waves, K_e = K with an explicit pressure,
+        else 0 (factor 0.25 by default).
 
 SourceFiles
     solidStress.C
@@ -42,6 +45,8 @@ class solidStress
     public sphEffect
 {
     scalarList G_;
+    //- Bulk modulus of the solids with an explicit pressure (else 0)
+    scalarList Keos_;
     boolList artificial_;
     scalarList epsilon_;
     scalarList n_;

@@ -9,9 +9,27 @@ Description
         dS/dt = 2 G (eps_dot - 1/3 tr(eps_dot) I) + S . omega^T + omega . S
 
     (eqs. 6-8, sign as corrected in method-notes.md), G = E / (2 (1 + nu)),
-    and the pressure from the same pressure Poisson equation as the water
-    (eqs. 31-32) with the solid's bulk modulus K = E / (3 (1 - 2 nu)) as an
-    implicit equation of state, dp/dt = -K div u (nu = 0.5: incompressible).
+    and the pressure from the bulk modulus K = E / (3 (1 - 2 nu)),
+        dp/dt = -K div u,
+    by one of two models (entry pressureModel):
+      - equationOfState (default): advanced explicitly with S in the state
+        update (Gray et al. 2001), the velocity divergence taken from the
+        same kernel-corrected velocity gradient; the particles are known
+        values (Dirichlet) in the water's pressure Poisson equation, which
+        they enter as a moving boundary, and the time step also respects
+        the bulk wave speed sqrt((K + 4G/3)/rho).
+      - projection: the same pressure Poisson equation as the water (eqs.
+        31-32) with K as an implicit equation of state on the solid's rows
+        and its free surface held at p = 0.  Measured on the oscillating
+        plate (tests/wip/oscillatingPlate, H/6 and H/10): period 0.585 s
+        and 0.556 s against 0.2541 s, for any time step: p = 0 on both
+        faces of a thin plate drags its whole pressure to about 0, so the
+        volumetric stress of bending is lost.  Leaving the surface rows
+        free instead (no Dirichlet) made the plate blow up within 0.03 s
+        even at a time step 5 times smaller, the symmetric gradient's
+        surface term 2 p_a sum_b m_b grad W_ab being explicit.
+      The equationOfState model on the same plate: 0.3204 s (H/6),
+      0.2928 s (H/10), first-order convergence extrapolating to 0.2514 s.
     The solid's stress acts through the solidStress effect, which the scene
     builds whenever it has a solid.
 
@@ -23,7 +41,9 @@ Description
         rho             2500;        // [kg/m^3]
         E               1e6;         // [Pa]
         nu              0;
+        pressureModel   equationOfState;   // or projection
         ppeRelaxation   1;           // lambda of eq. 32 on solid rows
+                                     // (pressureModel projection)
         artificialStress { epsilon 0.3; n 4; }   // or: artificialStress off;
     }
     \endverbatim
@@ -49,6 +69,7 @@ class hypoelasticSolid
 {
     scalar E_;
     scalar nu_;
+    bool explicitPressure_;
     bool artificialStress_;
     scalar epsilon_;
     scalar n_;
@@ -72,6 +93,8 @@ public:
     {
         return nu_ < 0.5 ? E_/(3*(1 - 2*nu_)) : 0;
     }
+
+    virtual bool explicitPressure() const { return explicitPressure_; }
 
     //- Artificial stress (Gray et al. eqs. 20-24) on, its epsilon and n
     bool artificialStress() const { return artificialStress_; }

@@ -104,6 +104,11 @@ public:
         //  compressible material (0: incompressible, held at rho0)
         virtual scalar bulkModulus() const { return 0; }
 
+        //- Is the pressure advanced by the explicit equation of state
+        //  dp/dt = -K div u in the particle's own state update (true), or
+        //  solved for in the pressure Poisson equation (false)?
+        virtual bool explicitPressure() const { return false; }
+
         //- Shear modulus G of the deviatoric stress (0: none)
         virtual scalar shearModulus() const { return 0; }
 

@@ -15,6 +15,7 @@ Foam::sphMaterialList::sphMaterialList(const dictionary& dict)
     mu_.setSize(names.size());
     lambda_.setSize(names.size());
     bulk_.setSize(names.size());
+    explicitPressure_.setSize(names.size());
     kind_.setSize(names.size());
     forAll(names, i)
     {
@@ -29,6 +30,7 @@ Foam::sphMaterialList::sphMaterialList(const dictionary& dict)
         mu_[i] = operator[](i).mu();
         lambda_[i] = operator[](i).lambda();
         bulk_[i] = operator[](i).bulkModulus();
+        explicitPressure_[i] = operator[](i).explicitPressure();
         kind_[i] = operator[](i).kind();
     }
 }

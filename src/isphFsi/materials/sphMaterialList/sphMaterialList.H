@@ -32,6 +32,7 @@ class sphMaterialList
     scalarList mu_;
     scalarList lambda_;
     scalarList bulk_;
+    boolList explicitPressure_;
     labelList kind_;
 
 public:
@@ -45,6 +46,9 @@ public:
     const scalarList& mu() const { return mu_; }
     const scalarList& lambda() const { return lambda_; }
     const scalarList& bulk() const { return bulk_; }
+    //- Materials whose pressure is their own explicit equation of state
+    //  (known values in the pressure Poisson equation)
+    const boolList& explicitPressure() const { return explicitPressure_; }
     const labelList& kind() const { return kind_; }
 
     //- Is any material of this kind present?

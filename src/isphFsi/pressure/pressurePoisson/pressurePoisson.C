@@ -42,6 +42,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     const scalarList& rho0 = materials.rho0();
     const scalarList& lambda = materials.lambda();
     const scalarList& bulk = materials.bulk();
+    const boolList& explicitP = materials.explicitPressure();
     const scalar W0 = nbrs.kernel().W(0);
 
     divR_.setSize(n);
@@ -69,13 +70,11 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         // towards each other that the velocity divergence cannot see
         rhoStar_[i] =
             rho[i]*(1 + dt*drho) + alpha_*max(rhoSum - rho[i], 0.0);
-        // Dry surfaces of solids too.  Left free, a compressible solid's
-        // surface pressure let a plate at rest (dx = H/6) grow a mode
-        // 100-fold every 200 steps; held traction-free (p = n.S.n) it blew
-        // up within 460 steps.  Held at 0 it is stable, but the plate loses
-        // the pressure part of its bending stress in the outer layers
+        // Dry surfaces of solids too (pressureModel projection; see
+        // hypoelasticSolid.H for what that costs a thin plate).  A solid
+        // with its own equation of state is a known value
         freeSurface_[i] = kind[i] != sphParticles::WALL && divR < threshold_;
-        row_[i] = freeSurface_[i] ? -1 : 0;
+        row_[i] = (freeSurface_[i] || explicitP[mat[i]]) ? -1 : 0;
     }
 
     // Walls: unknown next to a fluid or solid particle, else inactive
@@ -130,6 +129,16 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     };
     markAirSurface();
 
+    // Known pressures: 0 on the free surface and dry walls, the particle's
+    // own on materials with an explicit equation of state
+    pKnown_.setSize(n);
+    bool anyKnown = false;
+    for (label i = 0; i < n; ++i)
+    {
+        pKnown_[i] = explicitP[mat[i]] ? p[i] : 0;
+        anyKnown = anyKnown || explicitP[mat[i]];
+    }
+
     clock::time_point t1 = t0;
     label nIter = 0;
     for (label pass = 0; ; ++pass)
@@ -141,7 +150,11 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             if (row_[i] >= 0) row_[i] = nRows++;
         }
 
-        assemble(particles, lambda, nbrs, row_, scalarField(), A_, b_);
+        assemble
+        (
+            particles, lambda, nbrs, row_,
+            anyKnown ? pKnown_ : scalarField::null(), A_, b_
+        );
 
         x_.setSize(nRows);
         #pragma omp parallel for schedule(static)
@@ -155,7 +168,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             // A compressible material (a solid with bulk modulus K): the
             // implicit equation of state dp/dt = -K div u adds
             // m_a (p - p^n)/(K dt^2) to its row
-            const scalar K = bulk[mat[i]];
+            const scalar K = explicitP[mat[i]] ? 0 : bulk[mat[i]];
             if (K > 0)
             {
                 const scalar c = m[i]/(K*dt*dt);
@@ -197,7 +210,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        const scalar pi = row_[i] >= 0 ? x_[row_[i]] : 0;
+        const scalar pi = row_[i] >= 0 ? x_[row_[i]] : pKnown_[i];
         // Water and walls carry no tension (solids do)
         p[i] = clampNegative_ && kind[i] != sphParticles::SOLID ? max(pi, 0.0) : pi;
     }

@@ -39,7 +39,10 @@ Description
 
     so that the solid's pressure comes from the same equation as the
     water's without the wave-speed bound of an explicit equation of state;
-    such particles are never held at p = 0.
+    their free surface is held at p = 0 (pressureModel projection).  A
+    solid with pressureModel equationOfState advances its own pressure
+    (solidStress) and is a known value here: the water sees it as a
+    moving boundary at that pressure.
 
     Particles are classed as
       - unknowns:    fluid and solid particles inside the body, and wall
@@ -102,6 +105,7 @@ class pressurePoisson
     labelList freeSurface_;
     scalarField divR_;
     scalarField pGuess_;
+    scalarField pKnown_;
     boolList wasDry_;
     scalarField rhoStar_;
     ppeMatrix A_;
