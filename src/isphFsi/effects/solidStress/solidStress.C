@@ -28,8 +28,16 @@ Foam::sphEffects::solidStress::solidStress
     epsilon_(materials.size(), 0.0),
     n_(materials.size(), 4.0),
     factor_(dict.getOrDefault<scalar>("deltaTFactor", 0.25)),
-    correct_(dict.getOrDefault<bool>("gradientCorrection", true))
+    correct_(dict.getOrDefault<bool>("gradientCorrection", true)),
+    hourglass_(dict.getOrDefault<scalar>("hourglassControl", 0.1)),
+    c_(materials.size(), 0.0)
 {
+    if (hourglass_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "hourglassControl must be >= 0, not " << hourglass_
+            << exit(FatalIOError);
+    }
     forAll(materials, i)
     {
         G_[i] = materials[i].shearModulus();
@@ -42,6 +50,7 @@ Foam::sphEffects::solidStress::solidStress
             epsilon_[i] = s->epsilon();
             n_[i] = s->exponent();
         }
+        c_[i] = Foam::sqrt((4*G_[i]/3 + Keos_[i])/materials.rho0()[i]);
     }
 }
 
@@ -109,7 +118,10 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
         << " (Jaumann rate, eqs. 6-8; divergence with artificial stress,"
         << " eq. 27; explicit pressure of the solids with pressureModel"
         << " equationOfState), built because the scene has a solid; velocity"
-        << " gradient " << (correct_ ? "kernel-corrected" : "uncorrected");
+        << " gradient " << (correct_ ? "kernel-corrected" : "uncorrected")
+        << ", hourglass control ";
+    if (hourglass_ > 0) os << hourglass_;
+    else os << "off";
 }
 
 void Foam::sphEffects::solidStress::updateState
@@ -129,6 +141,8 @@ void Foam::sphEffects::solidStress::updateState
     const vectorField& U = particles.U();
     symmTensorField& S = particles.S();
     scalarField& p = particles.p();
+    L_.setSize(n);
+    gradU_.setSize(n);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -147,10 +161,9 @@ void Foam::sphEffects::solidStress::updateState
         // Kernel-gradient correction (Bonet & Lok 1999): exact for a
         // linear velocity also on the support cut by the solid's surface,
         // where the plain sum gives about half the strain rate
-        if (correct_)
-        {
-            gradU = gradU & kernelCorrection(M, nDim).T();
-        }
+        L_[i] = correct_ ? kernelCorrection(M, nDim) : tensor(tensor::I);
+        gradU = gradU & L_[i].T();
+        gradU_[i] = gradU;
         S[i] += dt*jaumannRate(S[i], gradU, G_[mat[i]]);
         p[i] -= dt*Keos_[mat[i]]*tr(gradU);
     }
@@ -160,7 +173,7 @@ void Foam::sphEffects::solidStress::addAcceleration
 (
     const sphParticles& particles,
     const neighbourList& nbrs,
-    const vectorField&,
+    const vectorField& U,
     vectorField& a
 ) const
 {
@@ -173,6 +186,9 @@ void Foam::sphEffects::solidStress::addAcceleration
     const labelList& mat = particles.material();
     const symmTensorField& S = particles.S();
     const scalar Wdx = nbrs.kernel().W(particles.dx());
+    const vectorField& x = particles.x();
+    const scalar h = nbrs.kernel().h();
+    const scalar eta2 = sqr(0.1*h);
 
     R_.setSize(n);
     #pragma omp parallel for schedule(static)
@@ -191,20 +207,52 @@ void Foam::sphEffects::solidStress::addAcceleration
     for (label i = 0; i < n; ++i)
     {
         if (kind[i] != sphParticles::SOLID || !particles.moves(i)) continue;
-        const symmTensor Si(S[i]/sqr(rho[i]));
+        // Stress of the pair, each end with its own kernel correction
+        // (as SPHinXsys does): first-order consistent also in the
+        // solid's outer layers, where the plain sum carries about half of
+        // the stress gradient -- half of a thin plate's bending stiffness
+        // sits in its two outer layers.  The pair forces stay equal and
+        // opposite.  With an explicit pressure the pair carries the total
+        // stress S - p I (the pressure gradient then skips the pair)
+        const bool eosI = Keos_[mat[i]] > 0;
+        const tensor Ti
+        (
+            ((S[i] - (eosI ? p[i] : 0)*symmTensor::I)/sqr(rho[i])) & L_[i]
+        );
         const scalar ni = n_[mat[i]];
+        const scalar nuHg = hourglass_*c_[mat[i]]*h;
         vector ai(Zero);
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
             const label j = nbrs.nbr(k);
             if (kind[j] != sphParticles::SOLID) continue;
-            symmTensor T(Si + S[j]/sqr(rho[j]));
+            const vector& gW = nbrs.gradW(k);
+            const bool eos = eosI && Keos_[mat[j]] > 0;
+            const symmTensor Sj
+            (
+                S[j] - (eos ? p[j] : 0)*symmTensor::I
+            );
+            vector f((Ti & gW) + ((Sj/sqr(rho[j])) & (L_[j] & gW)));
+            if (eosI && !eos)
+            {
+                // i's pressure stays with the symmetric pressure gradient
+                f += (p[i]/sqr(rho[i]))*(L_[i] & gW);
+            }
             const symmTensor Rij(R_[i] + R_[j]);
             if (Rij != symmTensor::zero)
             {
-                T += Foam::pow(nbrs.W(k)/Wdx, ni)*Rij;
+                f += Foam::pow(nbrs.W(k)/Wdx, ni)*(Rij & gW);
             }
-            ai += m[j]*(T & nbrs.gradW(k));
+            ai += m[j]*f;
+            if (nuHg > 0)
+            {
+                const vector rji(x[j] - x[i]);
+                const vector e
+                (
+                    U[j] - U[i] - (0.5*(gradU_[i] + gradU_[j]) & rji)
+                );
+                ai += (2*nuHg*m[j]/rho[j]*(rji & gW)/(magSqr(rji) + eta2))*e;
+            }
         }
         a[i] += ai;
     }

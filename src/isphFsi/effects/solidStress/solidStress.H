@@ -14,12 +14,26 @@ Description
             S^{n+1}    = S^n + dt [2 G dev(symm grad u) + S omega^T + omega S]
             p^{n+1}    = p^n - dt K tr(grad u)
         (the pressure only for pressureModel equationOfState);
-      - acceleration of solid particles (eq. 27 with artificial stress):
-            T_a = sum_b m_b (S_a/rho_a^2 + S_b/rho_b^2 + R_ab f_ab^n) . grad_a W_ab
+      - acceleration of solid particles (eq. 27 with artificial stress and
+        the kernel correction at each end of the pair):
+            T_a = sum_b m_b (S_a/rho_a^2 . L_a + S_b/rho_b^2 . L_b
+                             + R_ab f_ab^n) . grad_a W_ab
+        with S - p I in place of S where both have an explicit pressure
         over solid neighbours, R_ab = R_a + R_b, f_ab = W_ab / W(dx)
         (eq. 20 as corrected), R_a from the principal total stresses
         sigma = -p I + S (eqs. 21-24 as corrected): R = -epsilon sigma/rho^2
         for principal sigma > 0 (tension), else 0;
+      - hourglass control (option hourglassControl alpha_hg, default
+        0.1, 0 = off): the part of the relative velocity of a solid pair
+        that the particles' velocity gradients do not explain,
+            e_ab = u_b - u_a - (grad u_a + grad u_b)/2 . (x_b - x_a),
+        is damped like a viscous term of viscosity alpha_hg c h,
+            a_a += alpha_hg c h sum_b V_b 2 F_ab e_ab,
+        F_ab = -(r_ab . grad_a W_ab)/(|r_ab|^2 + eta^2) (the weight of eq.
+        32).  e_ab vanishes for any linear velocity field, so rigid motion
+        and uniform strain rates are not damped, only the zero-energy
+        (zigzag, hourglass) modes that the collocated gradient cannot see
+        (after Ganzenmueller 2015).
       - time-step bound dt <= factor h / c, c = sqrt((K_e + 4 G/3) / rho)
         the speed of the explicit waves, K_e = K with an explicit pressure,
         else 0 (factor 0.25 by default).
@@ -52,7 +66,15 @@ class solidStress
     scalarList n_;
     scalar factor_;
     bool correct_;
+    //- Hourglass-control coefficient (0: off)
+    scalar hourglass_;
+    //- Wave speed sqrt((K_e + 4G/3)/rho) of each material
+    scalarList c_;
+    //- Velocity gradient of each solid particle at x^n
+    mutable tensorField gradU_;
     mutable symmTensorField R_;
+    //- Kernel-gradient correction of each solid particle at x^n
+    mutable tensorField L_;
 
 public:
 

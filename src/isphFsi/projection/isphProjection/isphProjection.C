@@ -98,6 +98,8 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     const scalarField& m = particles.m();
     const scalarField& rho = particles.rho();
     scalarField& p = particles.p();
+    const labelList& mat = particles.material();
+    const boolList& explicitP = materials_.explicitPressure();
 
     xn_ = x;
     Un_ = U;
@@ -150,11 +152,14 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
         {
             if (!particles.moves(i)) continue;
             const scalar pi = p[i]/sqr(rho[i]);
+            const bool eosI = explicitP[mat[i]];
             vector gp(Zero);
             for (label k = nbrs_.begin(i); k < nbrs_.end(i); ++k)
             {
                 const label j = nbrs_.nbr(k);
                 if (ppe_.dry(particles, j)) continue;   // air
+                // Solid pairs with an explicit pressure: in solidStress
+                if (eosI && explicitP[mat[j]]) continue;
                 gp += (m[j]*(pi + p[j]/sqr(rho[j])))*nbrs_.gradW(k);
             }
             U[i] -= dt*gp;
