@@ -50,6 +50,19 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     freeSurface_.setSize(n);
     row_.setSize(n);
 
+    // Boundary particles (walls, and solids with their own equation of
+    // state) take part as the water's moving boundary: the correction does
+    // not push them.  The others are pushed unless fixed
+    boundary_.setSize(n);
+    pushed_.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        boundary_[i] =
+            kind[i] == sphParticles::WALL
+         || (kind[i] == sphParticles::SOLID && explicitP[mat[i]]);
+        pushed_[i] = !boundary_[i] && particles.moves(i);
+    }
+
     // Divergence of position, intermediate density (eq. 30), free surface
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -61,7 +74,12 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             const vector& gW = nbrs.gradW(k);
             const scalar Vj = m[j]/rho[j];
             divR -= Vj*((x[i] - x[j]) & gW);
-            drho += Vj*((U[i] - U[j]) & gW);
+            // A boundary particle's row sees only the water's motion
+            // relative to it, not the deformation of its own solid
+            if (!boundary_[i] || pushed_[j])
+            {
+                drho += Vj*((U[i] - U[j]) & gW);
+            }
             rhoSum += m[j]*nbrs.W(k);
         }
         divR_[i] = divR;
@@ -71,21 +89,20 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         rhoStar_[i] =
             rho[i]*(1 + dt*drho) + alpha_*max(rhoSum - rho[i], 0.0);
         // Dry surfaces of solids too (pressureModel projection; see
-        // hypoelasticSolid.H for what that costs a thin plate).  A solid
-        // with its own equation of state is a known value
-        freeSurface_[i] = kind[i] != sphParticles::WALL && divR < threshold_;
-        row_[i] = (freeSurface_[i] || explicitP[mat[i]]) ? -1 : 0;
+        // hypoelasticSolid.H for what that costs a thin plate)
+        freeSurface_[i] = !boundary_[i] && divR < threshold_;
+        row_[i] = freeSurface_[i] ? -1 : 0;
     }
 
-    // Walls: unknown next to a fluid or solid particle, else inactive
+    // Boundary particles: unknown next to a pushed particle, else inactive
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (kind[i] != sphParticles::WALL) continue;
+        if (!boundary_[i]) continue;
         bool body = false;
         for (label k = nbrs.begin(i); k < nbrs.end(i) && !body; ++k)
         {
-            body = kind[nbrs.nbr(k)] != sphParticles::WALL;
+            body = pushed_[nbrs.nbr(k)];
         }
         // A wall dry at the last step starts dry unless water now presses
         // on it (compressed): that spares most re-solves below
@@ -111,7 +128,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            if (kind[i] == sphParticles::WALL || freeSurface_[i]) continue;
+            if (boundary_[i] || freeSurface_[i]) continue;
             scalar divR = 0;
             for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
             {
@@ -129,16 +146,6 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     };
     markAirSurface();
 
-    // Known pressures: 0 on the free surface and dry walls, the particle's
-    // own on materials with an explicit equation of state
-    pKnown_.setSize(n);
-    bool anyKnown = false;
-    for (label i = 0; i < n; ++i)
-    {
-        pKnown_[i] = explicitP[mat[i]] ? p[i] : 0;
-        anyKnown = anyKnown || explicitP[mat[i]];
-    }
-
     clock::time_point t1 = t0;
     label nIter = 0;
     for (label pass = 0; ; ++pass)
@@ -152,8 +159,8 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
 
         assemble
         (
-            particles, lambda, nbrs, row_,
-            anyKnown ? pKnown_ : scalarField::null(), A_, b_
+            particles, lambda, nbrs, row_, scalarField::null(), A_, b_,
+            pushed_
         );
 
         x_.setSize(nRows);
@@ -168,7 +175,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             // A compressible material (a solid with bulk modulus K): the
             // implicit equation of state dp/dt = -K div u adds
             // m_a (p - p^n)/(K dt^2) to its row
-            const scalar K = explicitP[mat[i]] ? 0 : bulk[mat[i]];
+            const scalar K = boundary_[i] ? 0 : bulk[mat[i]];
             if (K > 0)
             {
                 const scalar c = m[i]/(K*dt*dt);
@@ -193,7 +200,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         for (label i = 0; i < n; ++i)
         {
             pGuess_[i] = row_[i] >= 0 ? x_[row_[i]] : 0;
-            if (kind[i] == sphParticles::WALL && row_[i] >= 0 && x_[row_[i]] < 0)
+            if (boundary_[i] && row_[i] >= 0 && x_[row_[i]] < 0)
             {
                 row_[i] = -1;
                 ++nDry;
@@ -207,10 +214,18 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     wasDry_.setSize(n);
     forAll(wasDry_, i) { wasDry_[i] = dry(particles, i); }
 
+    pBoundary_.setSize(n);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        const scalar pi = row_[i] >= 0 ? x_[row_[i]] : pKnown_[i];
+        const scalar pi = row_[i] >= 0 ? x_[row_[i]] : 0;
+        pBoundary_[i] = 0;
+        if (boundary_[i] && kind[i] == sphParticles::SOLID)
+        {
+            // The water's pressure on the solid; its own p is its stress
+            pBoundary_[i] = max(pi, 0.0);
+            continue;
+        }
         // Water and walls carry no tension (solids do)
         p[i] = clampNegative_ && kind[i] != sphParticles::SOLID ? max(pi, 0.0) : pi;
     }
@@ -227,7 +242,8 @@ void Foam::pressurePoisson::assemble
     const labelList& row,
     const scalarField& pKnown,
     ppeMatrix& A,
-    scalarField& b
+    scalarField& b,
+    const boolList& pushedList
 )
 {
     const label n = particles.size();
@@ -237,6 +253,11 @@ void Foam::pressurePoisson::assemble
     const labelList& mat = particles.material();
     const scalar eta2 = sqr(0.1*nbrs.kernel().h());
     const bool known = pKnown.size() == n;
+    const bool given = pushedList.size() == n;
+    auto pushed = [&](const label i)
+    {
+        return given ? bool(pushedList[i]) : particles.moves(i);
+    };
 
     label nRows = 0;
     for (label i = 0; i < n; ++i) nRows = max(nRows, row[i] + 1);
@@ -258,7 +279,7 @@ void Foam::pressurePoisson::assemble
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
             const label j = nbrs.nbr(k);
-            if (row[j] >= 0 && (particles.moves(i) || particles.moves(j))) ++c;
+            if (row[j] >= 0 && (pushed(i) || pushed(j))) ++c;
         }
         len[r] = c;
     }
@@ -283,7 +304,7 @@ void Foam::pressurePoisson::assemble
             // to which each end of the pair that it moves adds half of the
             // weight of eq. 32: half for fluid-wall pairs, none wall-wall
             // (else hydrostatic pressure does not solve the wall rows)
-            const label nMove = particles.moves(i) + particles.moves(j);
+            const label nMove = pushed(i) + pushed(j);
             if (nMove == 0) continue;
             const vector rij(x[i] - x[j]);
             const scalar F =

@@ -41,8 +41,15 @@ Description
     water's without the wave-speed bound of an explicit equation of state;
     their free surface is held at p = 0 (pressureModel projection).  A
     solid with pressureModel equationOfState advances its own pressure
-    (solidStress) and is a known value here: the water sees it as a
-    moving boundary at that pressure.
+    (solidStress) and takes part here as a boundary particle, like a wall
+    that moves: its row (unknown next to water) gives the water's pressure
+    on it (boundaryPressure, >= 0, dry when in suction), which is what the
+    water and the solid exchange in the pressure gradient; its own p is
+    its stress.  A fluid-solid pair then has n_ab = 1, and a boundary
+    row's eq. 30 sees only the water's motion relative to the particle.
+    (Giving the water the solid's own p as a Dirichlet value would make
+    the water feel the solid's bending stress, tens of times the water's
+    pressure on an elastic baffle.)
 
     Particles are classed as
       - unknowns:    fluid and solid particles inside the body, and wall
@@ -105,7 +112,12 @@ class pressurePoisson
     labelList freeSurface_;
     scalarField divR_;
     scalarField pGuess_;
-    scalarField pKnown_;
+    //- Walls and solids with their own equation of state
+    boolList boundary_;
+    //- Particles the pressure correction moves
+    boolList pushed_;
+    //- The water's pressure at boundary solid particles
+    scalarField pBoundary_;
     boolList wasDry_;
     scalarField rhoStar_;
     ppeMatrix A_;
@@ -138,7 +150,9 @@ public:
     //- Assemble the rows of eq. 32 (scaled by m_a):
     //      m_a sum_b F_ab (lambda_a p_a - p_b) = b_a
     //  row[i] >= 0: unknown number; -1: known value pKnown[i] (moved to b;
-    //  zero if pKnown is empty); -2: left out of its neighbours' rows
+    //  zero if pKnown is empty); -2: left out of its neighbours' rows.
+    //  pushed: the particles the correction moves (default: those that
+    //  move at all), which set n_ab
     static void assemble
     (
         const sphParticles& particles,
@@ -147,15 +161,26 @@ public:
         const labelList& row,
         const scalarField& pKnown,
         ppeMatrix& A,
-        scalarField& b
+        scalarField& b,
+        const boolList& pushed = boolList::null()
     );
 
     //- Is particle i a wall found dry (in suction, so at the air's p = 0)
     //  in the last solve?
-    bool dry(const sphParticles& particles, const label i) const
+    bool dry(const sphParticles&, const label i) const
     {
-        return particles.kind()[i] == sphParticles::WALL && row_[i] == -1;
+        return i < boundary_.size() && boundary_[i] && row_[i] == -1;
     }
+
+    //- Is particle i a boundary (wall, or solid with its own equation of
+    //  state) in the last solve?
+    bool boundary(const label i) const
+    {
+        return i < boundary_.size() && boundary_[i];
+    }
+
+    //- The water's pressure on boundary solid particles (0 elsewhere)
+    const scalarField& boundaryPressure() const { return pBoundary_; }
 
     //- Surface state of the last solve, as written with the cloud:
     //  1 free-surface particle, 2 dry wall, 0 otherwise

@@ -144,23 +144,37 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     profile_.solve = ppe_.solveTime();
     t0 = clock::now();
 
-    // Pressure gradient (eqs. 33-34)
+    // Pressure gradient (eqs. 33-34).  A solid with its own equation of
+    // state exchanges with the water the water's pressure on it, and
+    // nothing with walls (the clamp holds it); its own pairs are in
+    // solidStress
+    const labelList& kind = particles.kind();
+    const scalarField& pB = ppe_.boundaryPressure();
+    auto eos = [&](const label i)
+    {
+        return kind[i] == sphParticles::SOLID && explicitP[mat[i]];
+    };
+    auto skip = [&](const label i, const label j)
+    {
+        return
+            ppe_.dry(particles, j)                  // air
+         || (eos(i) && (eos(j) || kind[j] == sphParticles::WALL));
+    };
+    auto pOf = [&](const label i) { return eos(i) ? pB[i] : p[i]; };
+
     if (gradient_ == gradientType::symmetric)
     {
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
             if (!particles.moves(i)) continue;
-            const scalar pi = p[i]/sqr(rho[i]);
-            const bool eosI = explicitP[mat[i]];
+            const scalar pi = pOf(i)/sqr(rho[i]);
             vector gp(Zero);
             for (label k = nbrs_.begin(i); k < nbrs_.end(i); ++k)
             {
                 const label j = nbrs_.nbr(k);
-                if (ppe_.dry(particles, j)) continue;   // air
-                // Solid pairs with an explicit pressure: in solidStress
-                if (eosI && explicitP[mat[j]]) continue;
-                gp += (m[j]*(pi + p[j]/sqr(rho[j])))*nbrs_.gradW(k);
+                if (skip(i, j)) continue;
+                gp += (m[j]*(pi + pOf(j)/sqr(rho[j])))*nbrs_.gradW(k);
             }
             U[i] -= dt*gp;
         }
@@ -179,9 +193,9 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
             for (label k = nbrs_.begin(i); k < nbrs_.end(i); ++k)
             {
                 const label j = nbrs_.nbr(k);
-                if (ppe_.dry(particles, j)) continue;   // air
+                if (skip(i, j)) continue;
                 const scalar Vj = m[j]/rho[j];
-                gp += (Vj*(p[j] - p[i]))*nbrs_.gradW(k);
+                gp += (Vj*(pOf(j) - pOf(i)))*nbrs_.gradW(k);
                 M += Vj*(nbrs_.gradW(k)*(x[j] - x[i]));
             }
             U[i] -= dt*(kernelCorrection(M, nDim) & gp)/rho[i];
