@@ -143,6 +143,7 @@ int main(int argc, char *argv[])
         nbrs.build(P.x(), 2);
         solid eff("solidStress", dictionary(), materials);
         vectorField a(P.size(), Zero);
+        eff.updateState(P, nbrs, 0.0);   // the gradient weights at x^n
         eff.addAcceleration(P, nbrs, P.U(), a);
         scalar worst = 0, edge = 0;
         for (label q = 0; q < P.size(); ++q)

@@ -14,6 +14,13 @@ namespace sphEffects
 }
 }
 
+const Foam::Enum<Foam::sphEffects::solidStress::gradientType>
+Foam::sphEffects::solidStress::gradientNames
+({
+    { gradientType::plain, "plain" },
+    { gradientType::corrected, "corrected" },
+});
+
 Foam::sphEffects::solidStress::solidStress
 (
     const word& name,
@@ -28,7 +35,10 @@ Foam::sphEffects::solidStress::solidStress
     epsilon_(materials.size(), 0.0),
     n_(materials.size(), 4.0),
     factor_(dict.getOrDefault<scalar>("deltaTFactor", 0.25)),
-    correct_(dict.getOrDefault<bool>("gradientCorrection", true)),
+    gradient_
+    (
+        gradientNames.getOrDefault("gradient", dict, gradientType::corrected)
+    ),
     hourglass_(dict.getOrDefault<scalar>("hourglassControl", 0.1)),
     c_(materials.size(), 0.0)
 {
@@ -118,7 +128,7 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
         << " (Jaumann rate, eqs. 6-8; divergence with artificial stress,"
         << " eq. 27; explicit pressure of the solids with pressureModel"
         << " equationOfState), built because the scene has a solid; velocity"
-        << " gradient " << (correct_ ? "kernel-corrected" : "uncorrected")
+        << " gradient " << gradientNames[gradient_]
         << ", hourglass control ";
     if (hourglass_ > 0) os << hourglass_;
     else os << "off";
@@ -141,31 +151,63 @@ void Foam::sphEffects::solidStress::updateState
     const vectorField& U = particles.U();
     symmTensorField& S = particles.S();
     scalarField& p = particles.p();
-    L_.setSize(n);
     gradU_.setSize(n);
+    psi_.setSize(nbrs.nPairs());
+    rev_.setSize(nbrs.nPairs());
 
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel
     {
-        if (kind[i] != sphParticles::SOLID) continue;
-        tensor gradU(Zero);
-        tensor M(Zero);
-        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+        #pragma omp for schedule(static)
+        for (label i = 0; i < n; ++i)
         {
-            const label j = nbrs.nbr(k);
-            if (kind[j] != sphParticles::SOLID) continue;
-            const scalar Vj = m[j]/rho[j];
-            gradU += Vj*((U[j] - U[i])*nbrs.gradW(k));
-            M += Vj*(nbrs.gradW(k)*(x[j] - x[i]));
+            const label k0 = nbrs.begin(i), k1 = nbrs.end(i);
+            if (kind[i] != sphParticles::SOLID)
+            {
+                for (label k = k0; k < k1; ++k) { psi_[k] = Zero; rev_[k] = -1; }
+                continue;
+            }
+            // Gradient weights psi_ab over the solid neighbours: grad f_a =
+            // sum_b (f_b - f_a) psi_ab.  Kernel-corrected (Bonet & Lok
+            // 1999): exact for linear fields also on the support cut by
+            // the solid's surface, where the plain sum gives about half
+            // the strain rate
+            tensor M(Zero);
+            for (label k = k0; k < k1; ++k)
+            {
+                const label j = nbrs.nbr(k);
+                if (kind[j] != sphParticles::SOLID) continue;
+                M += m[j]/rho[j]*(nbrs.gradW(k)*(x[j] - x[i]));
+            }
+            {
+                const tensor L
+                (
+                    gradient_ == gradientType::plain
+                  ? tensor(tensor::I) : kernelCorrection(M, nDim)
+                );
+                for (label k = k0; k < k1; ++k)
+                {
+                    const label j = nbrs.nbr(k);
+                    psi_[k] =
+                        kind[j] == sphParticles::SOLID
+                      ? m[j]/rho[j]*(L & nbrs.gradW(k)) : vector::zero;
+                }
+            }
+            tensor gradU(Zero);
+            for (label k = k0; k < k1; ++k)
+            {
+                const label j = nbrs.nbr(k);
+                rev_[k] = -1;
+                if (kind[j] != sphParticles::SOLID) continue;
+                gradU += (U[j] - U[i])*psi_[k];
+                for (label q = nbrs.begin(j); q < nbrs.end(j); ++q)
+                {
+                    if (nbrs.nbr(q) == i) { rev_[k] = q; break; }
+                }
+            }
+            gradU_[i] = gradU;
+            S[i] += dt*jaumannRate(S[i], gradU, G_[mat[i]]);
+            p[i] -= dt*Keos_[mat[i]]*tr(gradU);
         }
-        // Kernel-gradient correction (Bonet & Lok 1999): exact for a
-        // linear velocity also on the support cut by the solid's surface,
-        // where the plain sum gives about half the strain rate
-        L_[i] = correct_ ? kernelCorrection(M, nDim) : tensor(tensor::I);
-        gradU = gradU & L_[i].T();
-        gradU_[i] = gradU;
-        S[i] += dt*jaumannRate(S[i], gradU, G_[mat[i]]);
-        p[i] -= dt*Keos_[mat[i]]*tr(gradU);
     }
 }
 
@@ -207,18 +249,21 @@ void Foam::sphEffects::solidStress::addAcceleration
     for (label i = 0; i < n; ++i)
     {
         if (kind[i] != sphParticles::SOLID || !particles.moves(i)) continue;
-        // Stress of the pair, each end with its own kernel correction
-        // (as SPHinXsys does): first-order consistent also in the
+        // Divergence adjoint to the velocity gradient, each end of the
+        // pair with its own weights (psi-hat = psi / V):
+        //     a_a = sum_b m_b (sigma_a/rho_a^2 . psi_ab - sigma_b/rho_b^2 . psi_ba)
+        // so that the pair forces stay equal and opposite and the stress
+        // power balances the kinetic energy; consistent also in the
         // solid's outer layers, where the plain sum carries about half of
-        // the stress gradient -- half of a thin plate's bending stiffness
-        // sits in its two outer layers.  The pair forces stay equal and
-        // opposite.  With an explicit pressure the pair carries the total
-        // stress S - p I (the pressure gradient then skips the pair)
+        // the stress gradient and half of a thin plate's bending
+        // stiffness sits.  With an explicit pressure the pair carries the
+        // total stress S - p I (the pressure gradient then skips the pair)
         const bool eosI = Keos_[mat[i]] > 0;
-        const tensor Ti
+        const symmTensor Ti
         (
-            ((S[i] - (eosI ? p[i] : 0)*symmTensor::I)/sqr(rho[i])) & L_[i]
+            (S[i] - (eosI ? p[i] : 0)*symmTensor::I)/sqr(rho[i])
         );
+        const scalar Vi = m[i]/rho[i];
         const scalar ni = n_[mat[i]];
         const scalar nuHg = hourglass_*c_[mat[i]]*h;
         vector ai(Zero);
@@ -232,11 +277,16 @@ void Foam::sphEffects::solidStress::addAcceleration
             (
                 S[j] - (eos ? p[j] : 0)*symmTensor::I
             );
-            vector f((Ti & gW) + ((Sj/sqr(rho[j])) & (L_[j] & gW)));
+            const vector psiAB(psi_[k]*(rho[j]/m[j]));
+            const vector psiBA
+            (
+                rev_[k] >= 0 ? psi_[rev_[k]]/Vi : vector(-gW)
+            );
+            vector f((Ti & psiAB) - ((Sj/sqr(rho[j])) & psiBA));
             if (eosI && !eos)
             {
                 // i's pressure stays with the symmetric pressure gradient
-                f += (p[i]/sqr(rho[i]))*(L_[i] & gW);
+                f += (p[i]/sqr(rho[i]))*psiAB;
             }
             const symmTensor Rij(R_[i] + R_[j]);
             if (Rij != symmTensor::zero)

@@ -7,18 +7,25 @@ Description
     it has a solid material (options from effects { solidStress { } }):
 
       - state update at the start of a step (Jaumann rate, eqs. 6-8):
-            grad u_a   = sum_b V_b (u_b - u_a) (x) grad_a W_ab   (solid b)
-                         . L_a^-T, L_a = sum_b V_b grad_a W_ab (x) (x_b - x_a)
-        (the kernel-gradient correction of Bonet & Lok 1999, option
-        gradientCorrection, default on)
+            grad u_a   = sum_b (u_b - u_a) (x) psi_ab             (solid b)
+        with the weights psi_ab of option gradient:
+            plain:     V_b grad_a W_ab
+            corrected: V_b L_a^-1 grad_a W_ab,
+                       L_a = sum_b V_b grad_a W_ab (x) (x_b - x_a)
+                       (Bonet & Lok 1999: exact for linear fields;
+                       default).  Tried and removed: moving-least-squares
+                       weights exact for quadratic fields (on the support
+                       cut by the surface); the plate's period improved at
+                       H/6 (0.3050 -> 0.2816 s) but worsened at H/10
+                       (0.2803 -> 0.3005 s) with its amplitude decaying
             S^{n+1}    = S^n + dt [2 G dev(symm grad u) + S omega^T + omega S]
             p^{n+1}    = p^n - dt K tr(grad u)
         (the pressure only for pressureModel equationOfState);
-      - acceleration of solid particles (eq. 27 with artificial stress and
-        the kernel correction at each end of the pair):
-            T_a = sum_b m_b (S_a/rho_a^2 . L_a + S_b/rho_b^2 . L_b
-                             + R_ab f_ab^n) . grad_a W_ab
-        with S - p I in place of S where both have an explicit pressure
+      - acceleration of solid particles (eq. 27 with artificial stress, in
+        the divergence adjoint to that gradient, psi-hat = psi / V):
+            T_a = sum_b m_b (S_a/rho_a^2 . psi-hat_ab - S_b/rho_b^2 . psi-hat_ba
+                             + R_ab f_ab^n . grad_a W_ab)
+        with S - p I in place of S where both have an explicit pressure,
         over solid neighbours, R_ab = R_a + R_b, f_ab = W_ab / W(dx)
         (eq. 20 as corrected), R_a from the principal total stresses
         sigma = -p I + S (eqs. 21-24 as corrected): R = -epsilon sigma/rho^2
@@ -48,6 +55,7 @@ SourceFiles
 
 #include "sphEffect.H"
 #include "tensor.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -65,7 +73,15 @@ class solidStress
     scalarList epsilon_;
     scalarList n_;
     scalar factor_;
-    bool correct_;
+public:
+
+    //- Velocity-gradient weights
+    enum gradientType { plain, corrected };
+    static const Enum<gradientType> gradientNames;
+
+private:
+
+    gradientType gradient_;
     //- Hourglass-control coefficient (0: off)
     scalar hourglass_;
     //- Wave speed sqrt((K_e + 4G/3)/rho) of each material
@@ -73,8 +89,10 @@ class solidStress
     //- Velocity gradient of each solid particle at x^n
     mutable tensorField gradU_;
     mutable symmTensorField R_;
-    //- Kernel-gradient correction of each solid particle at x^n
-    mutable tensorField L_;
+    //- Gradient weights psi_ab of each solid pair at x^n (0 otherwise)
+    mutable vectorField psi_;
+    //- Index of the pair (b, a) in b's row (-1: none)
+    mutable labelList rev_;
 
 public:
 
