@@ -18,6 +18,17 @@ Description
         0.96 from dx = 1/12 to 1/24, the error levels off near 2 %), so the
         3D check uses h = 2 dx.
 
+    hypre is tested in each method (PCG, GMRES, BiCGSTAB with BoomerAMG,
+    and BoomerAMG alone), and further:
+
+      - reuse: the AMG set-up is kept for reuseSetup solves of the same
+        size, set up again when that is used up, when the size changes, or
+        when a far-changed matrix makes the old preconditioner fail;
+      - multigrid: PCG + BoomerAMG takes at most 25 iterations (tolerance
+        1e-6, from p = 0) on lattices from 5k to 80k unknowns, 2D and 3D
+        (h = 1.3 dx); the diagonally preconditioned CG counts are printed
+        for comparison (they grow like N^(1/d)).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -25,6 +36,8 @@ Description
 #include "neighbourList.H"
 #include "pressurePoisson.H"
 #include "ppeSolver.H"
+#include "hypreSolver.H"
+#include <chrono>
 #include "mathematicalConstants.H"
 #include "Random.H"
 #include "point.H"
@@ -87,13 +100,91 @@ struct lattice
     }
 };
 
-autoPtr<ppeSolver> makeSolver(const word& name, const scalar tol)
+//- A solver to test: its name in the messages and its dictionary
+struct solverCase
 {
-    dictionary d;
-    d.add("solver", name);
+    word name;
+    dictionary dict;
+};
+
+//- Every registered solver; hypre in each of its methods
+List<solverCase> solverCases(const wordList& solvers)
+{
+    List<solverCase> cases;
+    for (const word& s : solvers)
+    {
+        if (s == "hypre")
+        {
+            for (const word m : {"PCG", "GMRES", "BiCGSTAB", "BoomerAMG"})
+            {
+                solverCase c;
+                c.name = "hypre-" + m;
+                c.dict.add("solver", s);
+                c.dict.add("method", m);
+                cases.append(c);
+            }
+        }
+        else
+        {
+            solverCase c;
+            c.name = s;
+            c.dict.add("solver", s);
+            cases.append(c);
+        }
+    }
+    return cases;
+}
+
+autoPtr<ppeSolver> makeSolver(const dictionary& dict, const scalar tol)
+{
+    dictionary d(dict);
     d.add("tolerance", tol);
     d.add("maxIter", 500000);
     return ppeSolver::New(d);
+}
+
+//- |b - A x| / |b|
+scalar relResidual(const ppeMatrix& A, const scalarField& b, const scalarField& x)
+{
+    scalar r2 = 0;
+    for (label r = 0; r < A.n(); ++r)
+    {
+        scalar Ax = 0;
+        for (label q = A.rowStart[r]; q < A.rowStart[r+1]; ++q)
+        {
+            Ax += A.val[q]*x[A.col[q]];
+        }
+        r2 += sqr(b[r] - Ax);
+    }
+    return Foam::sqrt(r2/sum(sqr(b)));
+}
+
+//- The lattice's matrix and the right-hand side of the manufactured
+//  solution (rows m_a (-lap p / rho)), with h = hByDx dx
+void latticeSystem
+(
+    const lattice& L,
+    const label nDim,
+    const scalar hByDx,
+    ppeMatrix& A,
+    scalarField& rhs
+)
+{
+    const scalarList lambda(1, 1.0);
+    dictionary kd;
+    kd.add("type", "cubicSpline");
+    autoPtr<sphKernel> k(sphKernel::New(kd, nDim, hByDx*L.particles.dx()));
+    neighbourList nbrs(*k);
+    nbrs.build(L.particles.x(), nDim);
+    pressurePoisson::assemble(L.particles, lambda, nbrs, L.row, L.pKnown, A, rhs);
+    forAll(L.row, p)
+    {
+        if (L.row[p] >= 0)
+        {
+            rhs[L.row[p]] +=
+                L.particles.m()[p]*nDim*pi*pi*exact(L.particles.x()[p], nDim);
+        }
+    }
 }
 
 } // End anonymous namespace
@@ -116,8 +207,9 @@ int main(int argc, char *argv[])
         const labelList levels =
             nDim == 2 ? labelList({10, 20, 40}) : labelList({6, 12, 24});
 
-        for (const word& sName : solvers)
+        for (const solverCase& sc : solverCases(solvers))
         {
+            const word& sName = sc.name;
             const bool slow = (sName == "relaxedJacobi");
             const scalar tol = slow ? 1e-9 : 1e-10;
             scalarList err;
@@ -152,7 +244,7 @@ int main(int argc, char *argv[])
                             bd[r] += A.val[q]*pd[A.col[q]];
                         }
                     }
-                    autoPtr<ppeSolver> s(makeSolver(sName, tol));
+                    autoPtr<ppeSolver> s(makeSolver(sc.dict, tol));
                     const ppeSolverPerformance perf = s->solve(A, bd, pc);
                     const scalar e = Foam::sqrt(sum(sqr(pc - pd))/sum(sqr(pd)));
                     scalar r2 = 0;
@@ -183,7 +275,7 @@ int main(int argc, char *argv[])
                     rhs[r] += L.particles.m()[p]*nDim*pi*pi*exact(L.particles.x()[p], nDim);
                 }
                 scalarField ps(L.nRows, 0);
-                autoPtr<ppeSolver> s(makeSolver(sName, tol));
+                autoPtr<ppeSolver> s(makeSolver(sc.dict, tol));
                 s->solve(A, rhs, ps);
                 scalar emax = 0;
                 for (label r = 0; r < L.nRows; ++r)
@@ -201,6 +293,118 @@ int main(int argc, char *argv[])
                 check(order >= 1.5, sName + " " + std::to_string(nDim)
                     + "D: observed order " + std::to_string(order) + " >= 1.5 (dx "
                     + std::to_string(h[l-1]) + " -> " + std::to_string(h[l]) + ")");
+            }
+        }
+    }
+
+    // hypre: the kept objects and the reused AMG set-up (reuseSetup 2).
+    // Solves: A (set-up 1); a slightly changed A2 of the same pattern twice
+    // with that set-up; A2 again (set-up 2, values updated in place); a far
+    // changed A3 with set-up 2, whose preconditioner breaks PCG down, so
+    // that it is set up again (3); a new number of unknowns (4)
+    {
+        lattice L(2, 40);
+        ppeMatrix A;
+        scalarField rhs;
+        latticeSystem(L, 2, 1.3, A, rhs);
+        dictionary d;
+        d.add("solver", "hypre");
+        d.add("reuseSetup", 2);
+        autoPtr<ppeSolver> s(makeSolver(d, 1e-8));
+        const ppeSolvers::hypreSolver& hs =
+            dynamic_cast<const ppeSolvers::hypreSolver&>(s());
+
+        // Symmetric changes: scaled by row and column weights
+        auto scaled = [&](const scalar amp)
+        {
+            ppeMatrix M(A);
+            for (label r = 0; r < M.n(); ++r)
+            {
+                for (label q = M.rowStart[r]; q < M.rowStart[r+1]; ++q)
+                {
+                    M.val[q] *=
+                        (1 + amp*(r % 7))*(1 + amp*(M.col[q] % 7));
+                }
+            }
+            return M;
+        };
+        const ppeMatrix A2(scaled(0.01));
+        const ppeMatrix A3(scaled(0.1));
+
+        const labelList expectSetups({1, 1, 1, 2, 3});
+        const List<const ppeMatrix*> mats({&A, &A2, &A2, &A2, &A3});
+        forAll(mats, i)
+        {
+            scalarField x(A.n(), 0);
+            const ppeSolverPerformance perf = s->solve(*mats[i], rhs, x);
+            const scalar res = relResidual(*mats[i], rhs, x);
+            check
+            (
+                perf.converged && res <= 1e-8 && hs.nSetups() == expectSetups[i],
+                fmt("hypre reuseSetup 2, solve %.0f: residual %.2e, "
+                    "%.0f iterations", i + 1, res, perf.nIterations)
+              + ", " + std::to_string(hs.nSetups()) + " AMG set-ups (expected "
+              + std::to_string(expectSetups[i]) + ")"
+            );
+        }
+        lattice L2(2, 30);
+        ppeMatrix A4;
+        scalarField rhs4;
+        latticeSystem(L2, 2, 1.3, A4, rhs4);
+        scalarField x4(A4.n(), 0);
+        const ppeSolverPerformance perf = s->solve(A4, rhs4, x4);
+        check
+        (
+            perf.converged && relResidual(A4, rhs4, x4) <= 1e-8
+         && hs.nSetups() == 4,
+            "hypre: a new number of unknowns sets up again"
+        );
+    }
+
+    // Multigrid: the BoomerAMG-preconditioned PCG iteration count does not
+    // grow with N (tolerance 1e-6, as in the cases, from p = 0) from 5k to
+    // 80k unknowns; diagonally preconditioned CG for comparison
+    {
+        const label maxIt = 25;
+        for (label nDim = 2; nDim <= 3; ++nDim)
+        {
+            const labelList sizes =
+                nDim == 2
+              ? labelList({71, 100, 141, 200, 283})
+              : labelList({17, 22, 27, 34, 43});
+            for (const label nc : sizes)
+            {
+                lattice L(nDim, nc);
+                ppeMatrix A;
+                scalarField rhs;
+                latticeSystem(L, nDim, 1.3, A, rhs);
+                dictionary d;
+                d.add("solver", "hypre");
+                d.add("method", "PCG");
+                autoPtr<ppeSolver> s(makeSolver(d, 1e-6));
+                scalarField x(A.n(), 0);
+                typedef std::chrono::steady_clock clock;
+                const clock::time_point t0 = clock::now();
+                const ppeSolverPerformance perf = s->solve(A, rhs, x);
+                const scalar t =
+                    std::chrono::duration<double>(clock::now() - t0).count();
+                dictionary dcg;
+                dcg.add("solver", "CG");
+                autoPtr<ppeSolver> cg(makeSolver(dcg, 1e-6));
+                scalarField xc(A.n(), 0);
+                const clock::time_point t1 = clock::now();
+                const ppeSolverPerformance pcg = cg->solve(A, rhs, xc);
+                const scalar tc =
+                    std::chrono::duration<double>(clock::now() - t1).count();
+                check
+                (
+                    perf.converged && relResidual(A, rhs, x) <= 1e-6
+                 && perf.nIterations <= maxIt,
+                    fmt("hypre PCG+BoomerAMG %.0fD, %.0f unknowns: ", nDim, A.n())
+                  + fmt("%.0f iterations (bound 25), %.3f s; CG diagonal ",
+                        perf.nIterations, t)
+                  + fmt("%.0f iterations, %.3f s", pcg.nIterations, tc)
+                );
             }
         }
     }
