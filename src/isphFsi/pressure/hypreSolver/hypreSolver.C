@@ -9,6 +9,7 @@
 #include <HYPRE_parcsr_ls.h>
 #include <fenv.h>
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <vector>
 
@@ -524,6 +525,9 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
 
     fpeGuard guard;
     impl& I = *impl_;
+    typedef std::chrono::steady_clock clock;
+    const clock::time_point t0 = clock::now();
+    clock::time_point t1 = t0, t2 = t0;
 
     if (n != I.n)
     {
@@ -544,6 +548,7 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
     I.setVector(I.b, b);
 
     HYPRE_ParCSRMatrix pA = I.parA();
+    t1 = clock::now();
     HYPRE_ParVector pb = impl::par(I.b);
     HYPRE_ParVector px = impl::par(I.x);
 
@@ -628,7 +633,18 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
     {
         ++I.sinceSetup;
     }
+    t2 = clock::now();
     iterate();
+    if (debug)
+    {
+        const clock::time_point t3 = clock::now();
+        Info<< "hypre: " << n << " unknowns, load "
+            << std::chrono::duration<double>(t1 - t0).count() << " s, "
+            << (setup ? "set-up " : "reused set-up ")
+            << std::chrono::duration<double>(t2 - t1).count() << " s, "
+            << perf.nIterations << " iterations "
+            << std::chrono::duration<double>(t3 - t2).count() << " s" << endl;
+    }
 
     // A reused set-up too far from the new matrix can make the
     // preconditioner indefinite (PCG breaks down): set up and solve again

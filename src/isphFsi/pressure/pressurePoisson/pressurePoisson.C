@@ -18,7 +18,8 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
     alpha_(dict.getOrDefault<scalar>("densityCorrection", 0)),
     dryWalls_(dict.getOrDefault<bool>("dryWalls", true)),
     assemblyTime_(0),
-    solveTime_(0)
+    solveTime_(0),
+    lastSolveTime_(0)
 {}
 
 const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
@@ -132,6 +133,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
 
     clock::time_point t1 = t0;
     label nIter = 0;
+    lastSolveTime_ = 0;
     for (label pass = 0; ; ++pass)
     {
         // Number the unknowns
@@ -172,7 +174,9 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         perf_ = solver_->solve(A_, b_, x_);
         nIter += perf_.nIterations;
         t0 = clock::now();
-        solveTime_ += std::chrono::duration<double>(t0 - t1).count();
+        const scalar tSolve = std::chrono::duration<double>(t0 - t1).count();
+        solveTime_ += tSolve;
+        lastSolveTime_ += tSolve;
         if (!perf_.converged || !dryWalls_) break;
 
         label nDry = 0;

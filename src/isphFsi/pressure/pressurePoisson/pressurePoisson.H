@@ -110,6 +110,7 @@ class pressurePoisson
     ppeSolverPerformance perf_;
     scalar assemblyTime_;
     scalar solveTime_;
+    scalar lastSolveTime_;
 
 public:
 
@@ -174,6 +175,9 @@ public:
     //- Accumulated wall-clock seconds in classification + assembly, solve
     scalar assemblyTime() const { return assemblyTime_; }
     scalar solveTime() const { return solveTime_; }
+
+    //- Wall-clock seconds in the solver in the last step (all passes)
+    scalar lastSolveTime() const { return lastSolveTime_; }
 };
 
 } // End namespace Foam

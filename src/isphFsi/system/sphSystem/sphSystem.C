@@ -339,7 +339,8 @@ void Foam::sphSystem::evolve()
 
     Info<< ppe.solver().type() << ":  Solving for p, Initial residual = "
         << perf.initialResidual << ", Final residual = " << perf.finalResidual
-        << ", No Iterations " << perf.nIterations << nl
+        << ", No Iterations " << perf.nIterations
+        << ", solve time " << ppe.lastSolveTime() << " s" << nl
         << "    unknowns " << ppe.nUnknowns() << ", free surface " << nFree
         << nl;
 
