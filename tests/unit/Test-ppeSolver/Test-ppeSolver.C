@@ -26,8 +26,10 @@ Description
         when a far-changed matrix makes the old preconditioner fail;
       - multigrid: PCG + BoomerAMG takes at most 25 iterations (tolerance
         1e-6, from p = 0) on lattices from 5k to 80k unknowns, 2D and 3D
-        (h = 1.3 dx); the diagonally preconditioned CG counts are printed
-        for comparison (they grow like N^(1/d)).
+        (h = 1.3 dx), with the defaults (measured 12 in 2D, 8-9 in 3D) and
+        without aggressive coarsening (6-7, 5-7); the diagonally
+        preconditioned CG counts are printed for comparison (they grow
+        like N^(1/d)).
 
 \*---------------------------------------------------------------------------*/
 
@@ -378,12 +380,32 @@ int main(int argc, char *argv[])
                 ppeMatrix A;
                 scalarField rhs;
                 latticeSystem(L, nDim, 1.3, A, rhs);
+                typedef std::chrono::steady_clock clock;
+                // The defaults (aggressive coarsening on the first level),
+                // and hypre's classic set-up without it
+                dictionary d0;
+                d0.add("solver", "hypre");
+                d0.add("method", "PCG");
+                dictionary amg0;
+                amg0.add("aggressiveLevels", 0);
+                d0.add("amg", amg0);
+                autoPtr<ppeSolver> s0(makeSolver(d0, 1e-6));
+                scalarField x0(A.n(), 0);
+                const ppeSolverPerformance perf0 = s0->solve(A, rhs, x0);
+                check
+                (
+                    perf0.converged && relResidual(A, rhs, x0) <= 1e-6
+                 && perf0.nIterations <= maxIt,
+                    fmt("hypre PCG+BoomerAMG aggressiveLevels 0 %.0fD, %.0f "
+                        "unknowns: ", nDim, A.n())
+                  + fmt("%.0f iterations (bound 25)", perf0.nIterations)
+                );
+
                 dictionary d;
                 d.add("solver", "hypre");
                 d.add("method", "PCG");
                 autoPtr<ppeSolver> s(makeSolver(d, 1e-6));
                 scalarField x(A.n(), 0);
-                typedef std::chrono::steady_clock clock;
                 const clock::time_point t0 = clock::now();
                 const ppeSolverPerformance perf = s->solve(A, rhs, x);
                 const scalar t =

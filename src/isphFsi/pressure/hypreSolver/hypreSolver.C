@@ -197,6 +197,9 @@ struct Foam::ppeSolvers::hypreSolver::impl
     label sinceSetup = 0;
     label nSetups = 0;
 
+    //- Iterations of the last solve with a fresh set-up
+    label freshIterations = 0;
+
     //- Sparsity pattern of A (for updating its values in place)
     labelList rowStart;
     labelList col;
@@ -310,7 +313,7 @@ Foam::ppeSolvers::hypreSolver::amgControls::amgControls(const dictionary& d)
     strongThreshold(d.getOrDefault<scalar>("strongThreshold", 0.25)),
     cycles(d.getOrDefault<label>("cycles", 1)),
     cycleType(cycleNames.getOrDefault("cycleType", d, CY_V)),
-    aggressiveLevels(d.getOrDefault<label>("aggressiveLevels", 0)),
+    aggressiveLevels(d.getOrDefault<label>("aggressiveLevels", 1)),
     maxElements(d.getOrDefault<label>("maxElements", 4)),
     maxLevels(d.getOrDefault<label>("maxLevels", 25)),
     printLevel(d.getOrDefault<label>("printLevel", 0))
@@ -573,13 +576,14 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
     // Solve, and go on from the result while the true residual is above
     // the tolerance (a Krylov method's recursive residual can drift below
     // it first) and iterations are left
-    auto iterate = [&]()
+    auto iterate = [&](const label budget)
     {
         I.setVector(I.x, x);
         perf.finalResidual = perf.initialResidual;
-        for (label round = 0; round < 10 && perf.nIterations < maxIter_; ++round)
+        label used = 0;
+        for (label round = 0; round < 10 && used < budget; ++round)
         {
-            const label left = maxIter_ - perf.nIterations;
+            const label left = budget - used;
             HYPRE_Int it = 0;
             switch (method_)
             {
@@ -607,6 +611,7 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
             // Not converged (or a breakdown) is reported through perf
             HYPRE_ClearAllErrors();
             perf.nIterations += it;
+            used += it;
 
             scalarField xNew(n);
             HYPRE_IJVectorGetValues(I.x, n, I.rows.data(), xNew.data());
@@ -634,7 +639,15 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
         ++I.sinceSetup;
     }
     t2 = clock::now();
-    iterate();
+    // A reused set-up gets a few times the iterations of the last fresh
+    // one: when the unknowns were renumbered (the free surface moved) the
+    // old hierarchy can be a poor or indefinite preconditioner, and a
+    // fresh set-up is cheaper than hundreds of iterations
+    iterate
+    (
+        setup ? maxIter_ : min(maxIter_, max(label(20), 3*I.freshIterations))
+    );
+    if (setup) I.freshIterations = perf.nIterations;
     if (debug)
     {
         const clock::time_point t3 = clock::now();
@@ -658,7 +671,9 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
         }
         x = x0;
         doSetup();
-        iterate();
+        const label before = perf.nIterations;
+        iterate(maxIter_);
+        I.freshIterations = perf.nIterations - before;
     }
 
     perf.converged =

@@ -32,9 +32,23 @@ Description
     unchanged; the Krylov method then works on the new matrix with the old
     hierarchy as its preconditioner (the finest level's smoothing uses the
     new matrix).  Not used by BoomerAMG alone, whose cycles must see the
-    current matrix on every level.
+    current matrix on every level.  A reused set-up gets at most three
+    times the iterations of the last fresh one (at least 20); if it does
+    not converge the solve is set up afresh and repeated.
 
-    Dictionary (sphProperties):
+    Measured on the 2D dam break (benchmarks/damBreak2D, dx = 0.01, 24k
+    particles, t < 0.15 s, one core): the number of unknowns is unchanged
+    from one solve to the next in only 44 of 280 solves (the free surface
+    and the dry walls change it), and 13 of those 44 reuses failed, so
+    reuseSetup 5 saves about 5 % of the solve time: off by default.
+    aggressiveLevels 1 (default) halves the set-up time (8.2 -> 4.1 s)
+    for 1.3 times the iteration time (3.5 -> 4.5 s): 8.6 s solve against
+    11.6 s without; PCG then takes 12 iterations on 2D lattices from 5k to
+    80k unknowns (6-7 without), 8-9 in 3D.
+
+    The default pressure solver (ppeSolver::New).
+
+    Dictionary (sphProperties), with the defaults:
     \verbatim
     pressure
     {
@@ -56,7 +70,7 @@ Description
             strongThreshold 0.25;
             cycles          1;      // cycles per preconditioner application
             cycleType       V;      // W
-            aggressiveLevels 0;     // levels of aggressive coarsening
+            aggressiveLevels 1;     // levels of aggressive coarsening
             maxElements     4;      // interpolation entries per row
             maxLevels       25;
             printLevel      0;      // hypre's own statistics (1..3)
