@@ -28,7 +28,11 @@ Foam::ppeSolver::ppeSolver(const dictionary& dict)
 
 Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
 {
-    const word solverType(dict.getOrDefault<word>("solver", "CG"));
+    // hypre (PCG + BoomerAMG) by default: on the 2D dam break at
+    // dx = 0.01 (24k particles, one core) it takes 10-20 iterations per
+    // step where CG takes 579, and a quarter to a half less run time; CG,
+    // BiCGSTAB and relaxedJacobi stay selectable
+    const word solverType(dict.getOrDefault<word>("solver", "hypre"));
 
     Info<< "Selecting pressure solver " << solverType << endl;
 

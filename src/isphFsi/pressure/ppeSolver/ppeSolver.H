@@ -7,14 +7,15 @@ Description
     equation A p = b (eqs. 31-32), run-time selectable.  The matrix comes in
     compressed rows of Foam lists; solvers built on Eigen keep Eigen behind
     their own source files.  Tolerance is on the relative residual
-    |b - A p| / |b|.
+    |b - A p| / |b|.  hypre (hypreSolver) adds multigrid: BoomerAMG, alone
+    or as the preconditioner of PCG, GMRES or BiCGSTAB.
 
     Dictionary (sphProperties):
     \verbatim
     pressure
     {
-        solver          CG;          // BiCGSTAB, relaxedJacobi
-        preconditioner  diagonal;    // see each solver
+        solver          hypre;       // CG, BiCGSTAB, relaxedJacobi
+        preconditioner  BoomerAMG;   // see each solver (CG: diagonal)
         tolerance       1e-6;
         maxIter         2000;
     }

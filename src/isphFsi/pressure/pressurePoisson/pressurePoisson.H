@@ -62,7 +62,7 @@ Description
     \verbatim
     pressure
     {
-        solver          CG;
+        solver          hypre;      // default; CG, BiCGSTAB, relaxedJacobi
         tolerance       1e-6;
         freeSurfaceThreshold 1.5;   // default by dimension
         clampNegative   true;       // p = max(p, 0) on fluid and walls
