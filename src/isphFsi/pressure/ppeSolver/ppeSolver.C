@@ -30,7 +30,8 @@ Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
 {
     // hypre (PCG + BoomerAMG) by default: on the 2D dam break at
     // dx = 0.01 (24k particles, one core) it takes 10-20 iterations per
-    // step where CG takes 579, and a quarter to a half less run time; CG,
+    // step where CG takes 579, and 0.7 of CG's CPU time; at 5k-15k
+    // particles (the tutorials, which name CG) CG is 7-15 % faster.  CG,
     // BiCGSTAB and relaxedJacobi stay selectable
     const word solverType(dict.getOrDefault<word>("solver", "hypre"));
 
