@@ -300,10 +300,12 @@ int main(int argc, char *argv[])
     }
 
     // hypre: the kept objects and the reused AMG set-up (reuseSetup 2).
-    // Solves: A (set-up 1); a slightly changed A2 of the same pattern twice
-    // with that set-up; A2 again (set-up 2, values updated in place); a far
-    // changed A3 with set-up 2, whose preconditioner breaks PCG down, so
-    // that it is set up again (3); a new number of unknowns (4)
+    // Solves: A (set-up 1); a slightly changed A2 of the same pattern with
+    // that set-up (a new IJ matrix: the first is kept for the set-up); A
+    // again with it (values of the second IJ matrix updated in place); A2
+    // (set-up 2, in place); a far changed A3 with set-up 2, whose
+    // preconditioner fails, so that it is set up again (3); a new number
+    // of unknowns (4)
     {
         lattice L(2, 40);
         ppeMatrix A;
@@ -334,7 +336,7 @@ int main(int argc, char *argv[])
         const ppeMatrix A3(scaled(0.1));
 
         const labelList expectSetups({1, 1, 1, 2, 3});
-        const List<const ppeMatrix*> mats({&A, &A2, &A2, &A2, &A3});
+        const List<const ppeMatrix*> mats({&A, &A2, &A, &A2, &A3});
         forAll(mats, i)
         {
             scalarField x(A.n(), 0);
