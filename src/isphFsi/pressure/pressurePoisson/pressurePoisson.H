@@ -72,7 +72,7 @@ Description
     \verbatim
     pressure
     {
-        solver          CG;
+        solver          hypre;      // default; CG, BiCGSTAB, relaxedJacobi
         tolerance       1e-6;
         freeSurfaceThreshold 1.5;   // default by dimension
         clampNegative   true;       // p = max(p, 0) on fluid and walls
@@ -126,6 +126,7 @@ class pressurePoisson
     ppeSolverPerformance perf_;
     scalar assemblyTime_;
     scalar solveTime_;
+    scalar lastSolveTime_;
 
 public:
 
@@ -203,6 +204,9 @@ public:
     //- Accumulated wall-clock seconds in classification + assembly, solve
     scalar assemblyTime() const { return assemblyTime_; }
     scalar solveTime() const { return solveTime_; }
+
+    //- Wall-clock seconds in the solver in the last step (all passes)
+    scalar lastSolveTime() const { return lastSolveTime_; }
 };
 
 } // End namespace Foam
