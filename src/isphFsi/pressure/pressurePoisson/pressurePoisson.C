@@ -1,7 +1,16 @@
 #include "pressurePoisson.H"
 #include "neighbourList.H"
 #include "sphKernel.H"
+#include "kernelCorrection.H"
 #include <chrono>
+
+const Foam::Enum<Foam::pressurePoisson::consistencyType>
+Foam::pressurePoisson::consistencyNames
+({
+    { consistencyType::none, "none" },
+    { consistencyType::implicit, "implicit" },
+    { consistencyType::deferred, "deferred" },
+});
 
 Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
 :
@@ -17,9 +26,31 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
     clampNegative_(dict.getOrDefault<bool>("clampNegative", true)),
     alpha_(dict.getOrDefault<scalar>("densityCorrection", 0)),
     dryWalls_(dict.getOrDefault<bool>("dryWalls", true)),
+    consistency_
+    (
+        consistencyNames.getOrDefault
+        (
+            "surfaceConsistency", dict, consistencyType::none
+        )
+    ),
+    surfaceOffset_(dict.getOrDefault<scalar>("freeSurfaceOffset", 0)),
     assemblyTime_(0),
     solveTime_(0)
-{}
+{
+    if (consistency_ == consistencyType::implicit && solver_->needsSymmetric())
+    {
+        FatalIOErrorInFunction(dict)
+            << "surfaceConsistency implicit makes the matrix unsymmetric:"
+            << " use a solver for unsymmetric matrices (BiCGSTAB) or"
+            << " surfaceConsistency deferred" << exit(FatalIOError);
+    }
+    if (surfaceOffset_ < 0 || surfaceOffset_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "freeSurfaceOffset must be in [0, 1] (a share of the particle"
+            << " spacing), not " << surfaceOffset_ << exit(FatalIOError);
+    }
+}
 
 const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
 (
@@ -157,11 +188,15 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             if (row_[i] >= 0) row_[i] = nRows++;
         }
 
+        if (surfaceOffset_ > 0) setSurfacePressure(particles, nbrs, p);
         assemble
         (
-            particles, lambda, nbrs, row_, scalarField::null(), A_, b_,
-            pushed_
+            particles, lambda, nbrs, row_, pSurface_, A_, b_, pushed_
         );
+        if (consistency_ != consistencyType::none)
+        {
+            addSurfaceConsistency(particles, nbrs, p);
+        }
 
         x_.setSize(nRows);
         #pragma omp parallel for schedule(static)
@@ -218,7 +253,9 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        const scalar pi = row_[i] >= 0 ? x_[row_[i]] : 0;
+        const scalar pi =
+            row_[i] >= 0 ? x_[row_[i]]
+          : (pSurface_.size() == n ? pSurface_[i] : 0);
         pBoundary_[i] = 0;
         if (boundary_[i] && kind[i] == sphParticles::SOLID)
         {
@@ -231,6 +268,143 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     }
 
     return perf_;
+}
+
+
+void Foam::pressurePoisson::setSurfacePressure
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs,
+    const scalarField& pOld
+)
+{
+    const label n = particles.size();
+    const label nDim = particles.nDim();
+    const vectorField& x = particles.x();
+    const scalarField& m = particles.m();
+    const scalarField& rho = particles.rho();
+    const labelList& kind = particles.kind();
+    const scalar delta = surfaceOffset_*particles.dx();
+    pSurface_.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        pSurface_[i] = 0;
+        if (row_[i] != -1 || kind[i] != sphParticles::FLUID) continue;
+        // Outward normal n = -grad C/|grad C| from the support (walls fill
+        // it, air and dry walls do not), corrected gradient of the last
+        // pressure
+        vector gradC(Zero), gp(Zero);
+        tensor M(Zero);
+        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+        {
+            const label j = nbrs.nbr(k);
+            if (row_[j] == -2 || dry(particles, j)) continue;
+            const scalar Vj = m[j]/rho[j];
+            const vector& gW = nbrs.gradW(k);
+            gradC += Vj*gW;
+            gp += (Vj*(pLast(particles, pOld, j) - pOld[i]))*gW;
+            M += Vj*(gW*(x[j] - x[i]));
+        }
+        const scalar g = mag(gradC);
+        if (g < VSMALL) continue;
+        // p = 0 at delta beyond the particle: p_a = delta n . (-grad p)
+        pSurface_[i] =
+            max(delta*((gradC/g) & (kernelCorrection(M, nDim) & gp)), 0.0);
+    }
+}
+
+
+void Foam::pressurePoisson::addSurfaceConsistency
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs,
+    const scalarField& pOld
+)
+{
+    const label n = particles.size();
+    const label nDim = particles.nDim();
+    const vectorField& x = particles.x();
+    const scalarField& m = particles.m();
+    const scalarField& rho = particles.rho();
+    const scalar eta2 = sqr(0.1*nbrs.kernel().h());
+    const bool implicit = consistency_ == consistencyType::implicit;
+    const bool known = pSurface_.size() == n;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const label r = row_[i];
+        if (r < 0 || !pushed_[i]) continue;
+
+        // c = sum_b F_ab r_ab with the full (two-moving) weight of eq. 32:
+        // zero on a complete support (walls included), the air's share
+        // where the support is cut.  The row sum_b F_ab (p_a - p_b) of a
+        // linear p = a.x is then a.c plus the wall term, and subtracting
+        // c.G_a p (G the corrected gradient) leaves the wall term only
+        vector c(Zero);
+        tensor M(Zero);
+        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+        {
+            const label j = nbrs.nbr(k);
+            if (row_[j] == -2) continue;
+            const vector rij(x[i] - x[j]);
+            const vector& gW = nbrs.gradW(k);
+            c +=
+                (
+                   -8*m[i]*m[j]/sqr(rho[i] + rho[j])
+                   *(rij & gW)/(magSqr(rij) + eta2)
+                )*rij;
+            if (dry(particles, j)) continue;
+            M += (m[j]/rho[j])*(gW*(x[j] - x[i]));
+        }
+        const vector cK(kernelCorrection(M, nDim).T() & c);
+
+        // Row -= c . G_a p,  G_a p = K sum_b V_b (p_b - p_a) grad W_ab
+        const label start = A_.rowStart[r], end = A_.rowStart[r + 1];
+        scalar diag = 0, bCorr = 0;
+        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+        {
+            const label j = nbrs.nbr(k);
+            if (row_[j] == -2 || dry(particles, j)) continue;
+            const scalar w = (m[j]/rho[j])*(cK & nbrs.gradW(k));
+            if (implicit)
+            {
+                diag += w;
+                if (row_[j] >= 0)
+                {
+                    // The row is sorted by column
+                    label lo = start, hi = end - 1;
+                    while (lo < hi)
+                    {
+                        const label mid = (lo + hi)/2;
+                        if (A_.col[mid] < row_[j]) lo = mid + 1; else hi = mid;
+                    }
+                    A_.val[lo] -= w;
+                }
+            }
+            else
+            {
+                // Deferred: c . G_a of the last pressure to the right-hand
+                // side (the matrix stays symmetric)
+                const scalar pj =
+                    row_[j] >= 0 ? pLast(particles, pOld, j) : (known ? pSurface_[j] : 0);
+                bCorr += w*(pj - pOld[i]);
+            }
+        }
+        if (implicit)
+        {
+            for (label q = start; q < end; ++q)
+            {
+                if (A_.col[q] == r) { A_.val[q] += diag; break; }
+            }
+        }
+        else
+        {
+            b_[r] += bCorr;
+        }
+    }
 }
 
 

@@ -68,6 +68,32 @@ Description
                      2D dam-break benchmark dx = 0.01 m, CG iterations per
                      step 348 -> 579 and run time 125 -> 175 s (one core).
 
+    Free surface (options, default off).  At rest the pressure is linear,
+    but eq. 32 is not zero for a linear p in the rows next to the surface:
+    their supports miss the layer above the surface particles.  The
+    velocity-divergence source can then balance hydrostatic pressure only
+    by a steady divergence of order g dt: the surface layer rises at
+    0.29 g dt (measured, dt 2.5e-4, 5e-4, 1e-3 s: 0.73, 1.4, 3.0 mm/s), its
+    gap to the next layer opens and the corners go unstable (tank dx =
+    0.01 m: max |U| 0.098 sqrt(gH) at 1.98 s).
+      - surfaceConsistency implicit|deferred: each moving row subtracts
+        c_a . G_a p, c_a = sum_b F8_ab r_ab with the full weight of eq. 32
+        (zero on a complete support, walls included) and G_a the
+        corrected gradient (Bonet & Lok), so a linear p solves the row
+        exactly but for the wall term.  'implicit' puts it in the matrix
+        (unsymmetric: BiCGSTAB), 'deferred' takes G_a of the last pressure
+        to the right-hand side (symmetric, CG; exact at rest).
+      - freeSurfaceOffset f: p = 0 is held at f dx beyond the surface
+        particles along the outward normal n = -grad C/|grad C| (walls in
+        the support, air and dry walls not): the surface particle gets
+        p_a = max(f dx n . (-G_a p^n), 0), from the last pressure.  With
+        f = 0.5 the surface sits where the water ends; with p = 0 at the
+        particles the bottom pressure is rho g dx/2 low (1.01 % at dx =
+        0.01 m, H = 0.5 m).
+    Measured, tank at rest dx = 0.01 m, corrected gradient, 2 s: max |U|
+    0.107 sqrt(gH) (none) -> 8e-5 (deferred, offset 0.5), bottom
+    pressure error -0.96 % .. -0.04 % drifting -> +0.005 .. +0.02 %.
+
     Dictionary (sphProperties, with the solver entries of ppeSolver):
     \verbatim
     pressure
@@ -78,6 +104,8 @@ Description
         clampNegative   true;       // p = max(p, 0) on fluid and walls
         densityCorrection 0;        // share of kernel-sum compression
         dryWalls        true;       // walls in suction are dry (re-solve)
+        surfaceConsistency none;    // none | implicit | deferred
+        freeSurfaceOffset 0;        // p = 0 this share of dx beyond
     }
     \endverbatim
 
@@ -92,6 +120,7 @@ SourceFiles
 #include "ppeSolver.H"
 #include "sphParticles.H"
 #include "sphMaterialList.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -100,12 +129,23 @@ class neighbourList;
 
 class pressurePoisson
 {
+public:
+
+    //- Linear consistency of the rows whose support the air cuts
+    enum class consistencyType { none, implicit, deferred };
+    static const Enum<consistencyType> consistencyNames;
+
+private:
+
     const dictionary& dict_;
     autoPtr<ppeSolver> solver_;
     scalar threshold_;
     bool clampNegative_;
     scalar alpha_;
     bool dryWalls_;
+    consistencyType consistency_;
+    scalar surfaceOffset_;
+    scalarField pSurface_;
 
     //- Row of each particle; -1 free surface, -2 inactive
     labelList row_;
@@ -126,6 +166,38 @@ class pressurePoisson
     ppeSolverPerformance perf_;
     scalar assemblyTime_;
     scalar solveTime_;
+
+    //- The last pressure of particle i as the pressure gradient sees it:
+    //  a solid boundary's is the water's pressure on it
+    scalar pLast
+    (
+        const sphParticles& particles,
+        const scalarField& pOld,
+        const label i
+    ) const
+    {
+        return
+            pBoundary_.size() == pOld.size() && boundary_[i]
+         && particles.kind()[i] == sphParticles::SOLID
+          ? pBoundary_[i] : pOld[i];
+    }
+
+    //- Pressure of the free-surface particles (pSurface_): zero at
+    //  freeSurfaceOffset dx beyond them along the outward normal
+    void setSurfacePressure
+    (
+        const sphParticles& particles,
+        const neighbourList& nbrs,
+        const scalarField& pOld
+    );
+
+    //- Subtract c_a . G_a p from the rows of moving particles
+    void addSurfaceConsistency
+    (
+        const sphParticles& particles,
+        const neighbourList& nbrs,
+        const scalarField& pOld
+    );
 
 public:
 
