@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Numerical-stability criteria on every written time of a case (issue 4):
+
+    python3 stability.py CASE [--minPair 0.5] [--maxGap 1.5]
+
+  - no NaN or Inf in positions, U, p;
+  - the particle count of every written time equals the first one's;
+  - no clumping: the smallest distance between any two particles stays
+    above minPair * dx (dx from the first time's lattice);
+  - solids stay whole: every solid particle keeps a solid neighbour within
+    maxGap * dx (a particle torn off its solid has none).
+Prints one line per time and the verdict; exits 1 on any miss.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sphcloud import Cloud, times  # noqa: E402
+
+args = sys.argv[1:]
+case = args[0]
+minPair = float(args[args.index('--minPair') + 1]) if '--minPair' in args else 0.5
+maxGap = float(args[args.index('--maxGap') + 1]) if '--maxGap' in args else 1.5
+
+
+def pairs_within(x, r):
+    """Closest-pair distance and, per particle, the nearest distance (cell list)."""
+    cells = {}
+    for i, p in enumerate(x):
+        cells.setdefault((int(math.floor(p[0] / r)), int(math.floor(p[1] / r)),
+                          int(math.floor(p[2] / r))), []).append(i)
+    nearest = [float('inf')] * len(x)
+    for (a, b, c), members in cells.items():
+        near = []
+        for da in (-1, 0, 1):
+            for db in (-1, 0, 1):
+                for dc in (-1, 0, 1):
+                    near += cells.get((a + da, b + db, c + dc), [])
+        for i in members:
+            for j in near:
+                if j == i:
+                    continue
+                d = math.dist(x[i], x[j])
+                if d < nearest[i]:
+                    nearest[i] = d
+    return nearest
+
+
+ts = times(case)
+first = Cloud(case, ts[0])
+n0 = len(first.kind)
+ys = sorted(set(round(p[1], 9) for p in first.x))
+dx = min(b - a for a, b in zip(ys, ys[1:]) if b - a > 1e-9)
+ok = True
+for t in ts:
+    c = Cloud(case, t)
+    finite = all(math.isfinite(v) for p in c.x for v in p) \
+        and all(math.isfinite(v) for u in c.U for v in u) \
+        and all(math.isfinite(v) for v in c.p)
+    count = len(c.kind) == n0
+    if not finite:
+        print('t = %s: NaN or Inf' % t)
+        ok = False
+        break
+    nearest = pairs_within(c.x, 2 * dx)
+    closest = min(nearest)
+    solid = [i for i in range(len(c.kind)) if c.kind[i] == 1]
+    # nearest solid neighbour of each solid particle
+    worstGap = 0.0
+    if solid:
+        sx = [c.x[i] for i in solid]
+        ns = pairs_within(sx, 2 * dx)
+        worstGap = max(ns)
+    line = 't = %s: %d particles, closest pair %.3f dx' % (t, len(c.kind), closest / dx)
+    if solid:
+        line += ', largest gap of a solid particle to its solid %.3f dx' % (worstGap / dx)
+    bad = (not count) or closest < minPair * dx or (solid and worstGap > maxGap * dx)
+    print(line + ('  <- MISS' if bad else ''))
+    ok = ok and not bad
+print('stability (no NaN, count %d kept, closest pair > %.2f dx, solids whole within %.2f dx): %s'
+      % (n0, minPair, maxGap, 'PASS' if ok else 'FAIL'))
+sys.exit(0 if ok else 1)
