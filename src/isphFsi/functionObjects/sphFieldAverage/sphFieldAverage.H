@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::functionObjects::sphFieldAverage
+
+Description
+    Averages the particle fields of an isphFsiFoam run onto the background
+    mesh as OpenFOAM volume fields at each write time, so that ParaView's
+    contours, slices and plots over lines work on an SPH result as on any
+    OpenFOAM result.  At each cell centre c, over the particles a of the
+    chosen kind (default: fluid):
+        alpha_c = sum_a V_a W(|c - x_a|)                  (fraction, <= 1)
+        phi_c   = sum_a V_a phi_a W(|c - x_a|) / sum_a V_a W(|c - x_a|)
+    (Shepard-normalised kernel average, zero where no particle reaches),
+    with the run's kernel and smoothing length; distances are in the solved
+    directions only (a 2D case ignores the empty one).  Writes
+    <time>/p, <time>/U and <time>/alpha.<kind> at the run's write times.
+
+    \verbatim
+    functions
+    {
+        average
+        {
+            type        sphFieldAverage;
+            libs        ("libisphFsi.so");
+            kind        fluid;          // fluid | solid | wall | all
+        }
+    }
+    \endverbatim
+    The background mesh must be fine enough to show the flow (cells of a
+    few particle spacings): blockMesh in system/blockMeshDict.
+
+SourceFiles
+    sphFieldAverage.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_sphFieldAverage_H
+#define functionObjects_sphFieldAverage_H
+
+#include "fvMeshFunctionObject.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class sphFieldAverage
+:
+    public fvMeshFunctionObject
+{
+    //- Particle kind averaged (-1: all)
+    label kind_;
+    word kindName_;
+
+public:
+
+    TypeName("sphFieldAverage");
+
+    sphFieldAverage
+    (
+        const word& name,
+        const Time& runTime,
+        const dictionary& dict
+    );
+
+    virtual ~sphFieldAverage() = default;
+
+    virtual bool read(const dictionary& dict);
+    virtual bool execute();
+    virtual bool write();
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
