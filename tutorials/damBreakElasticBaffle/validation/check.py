@@ -86,6 +86,7 @@ print('  peak %.1f mm at %.3f s (references 45-48 mm at 0.22-0.26 s)' % (1e3 * p
 print('  up to %.2f s: largest distance outside the references\' range %.1f mm%s (tolerance %.0f mm)'
       % (min(0.35, t[-1]), 1e3 * worst, ' at %.2f s' % worstT if worstT else '', 1e3 * TOL))
 print('  RMS difference from the references\' mean up to %.2f s: %.1f mm' % (min(0.35, t[-1]), 1e3 * rms))
+print('ERROR rms_tip_displacement_to_0.35s_m %.6g' % rms)
 
 ok = min(refStart) - 0.01 <= start <= max(refStart) + 0.01 and 0.19 <= tpeak <= 0.29
 if not test:

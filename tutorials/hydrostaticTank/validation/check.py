@@ -57,6 +57,7 @@ worstU = max(r[4] for r in late)
 print('hydrostaticTank: %d times from t = %g to %g' % (len(late), late[0][0], late[-1][0]))
 print('  bottom pressure: worst relative error %.3f %% (tolerance %.1f %%)' % (100 * worstP, 100 * tolP))
 print('  max |U| / sqrt(gH): worst %.4f (tolerance %.2f)' % (worstU, tolU))
+print('ERROR bottom_pressure_relative_error %.6g' % worstP)
 
 try:
     subprocess.run(['gnuplot', '-e', '''

@@ -21,6 +21,8 @@ Pass (thresholds below, chosen before measuring):
 Reported only: V_f = 0.05 against the published ~8 % long, and the run
 with artificial stress off.
 Writes validation/period.dat and validation/tip.png (gnuplot, if found).
+With -study (bin/isphStudy) it measures this case's own run and prints
+"ERROR period_relative_error <value>".
 """
 import math
 import os
@@ -75,6 +77,21 @@ def spacing(run):
                 return float(line.split()[1].rstrip(';'))
     return float('nan')
 
+
+if '-study' in sys.argv:
+    # One run (bin/isphStudy): this case's own probe
+    t, dy = [], []
+    with open(os.path.join(case, 'postProcessing', 'tip', '0', 'tip.dat')) as f:
+        for line in f:
+            if line.startswith('#') or not line.strip():
+                continue
+            v = line.split()
+            t.append(float(v[0]))
+            dy.append(float(v[5]))
+    T, cross, amps, growth = analyse(t, dy)
+    print('period %.4f s, amplitude growth %.2f %%' % (T, 100 * growth))
+    print('ERROR period_relative_error %.6g' % ((T - Tref) / Tref))
+    sys.exit(0)
 
 runs = sorted(os.listdir(os.path.join(case, 'runs')))
 results = {}
