@@ -55,6 +55,8 @@ public:
 
     virtual ~artificialViscosity() = default;
 
+    virtual bool solidOnly() const { return true; }
+
     virtual void describe(Ostream& os) const;
 
     virtual void addAcceleration

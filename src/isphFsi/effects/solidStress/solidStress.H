@@ -127,6 +127,8 @@ public:
             const label nDim
         );
 
+    virtual bool solidOnly() const { return true; }
+
     virtual void describe(Ostream& os) const;
 
     virtual void updateState

@@ -148,6 +148,10 @@ public:
     //- Does this effect shift positions?
     virtual bool shifts() const { return false; }
 
+    //- Does this effect act on solids only (then solidSubcycle runs it in
+    //  the solid's sub-steps, not in the fluid step)?
+    virtual bool solidOnly() const { return false; }
+
     //- Largest stable time step of this effect (GREAT if none)
     virtual scalar maxDeltaT(const sphParticles&, const scalar h) const
     {

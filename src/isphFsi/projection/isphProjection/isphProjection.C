@@ -44,8 +44,37 @@ Foam::isphProjection::isphProjection
         (
             "gradient", sphDict.subDict("pressure"), gradientType::symmetric
         )
-    )
+    ),
+    dtSolid_(GREAT)
 {
+    bool eosSolid = false;
+    forAll(materials, m)
+    {
+        eosSolid = eosSolid
+         || (materials.kind()[m] == sphParticles::SOLID
+          && materials.explicitPressure()[m]);
+    }
+    if
+    (
+        eosSolid
+     && sphDict.subDict("timeControl").getOrDefault<bool>
+        (
+            "solidSubcycling", true
+        )
+    )
+    {
+        subcycle_.reset
+        (
+            new solidSubcycle
+            (
+                kernel, materials, effects, nDim,
+                sphDict.get<scalar>("particleSpacing")
+            )
+        );
+        Info<< "Solids advanced in sub-steps of their own time-step bound"
+            << " within each fluid step (timeControl solidSubcycling)"
+            << endl;
+    }
     Info<< "Pressure gradient: " << gradientNames[gradient_] << endl;
     if (CFL_ <= 0 || CFL_ > 1)
     {
@@ -77,9 +106,15 @@ Foam::scalar Foam::isphProjection::maxDeltaT
         const scalar dtU = CFL_*h/Foam::sqrt(Umax2);
         if (dtU < dt) { dt = dtU; limiter = "advection"; }
     }
+    dtSolid_ = GREAT;
     forAll(effects_, e)
     {
         const scalar dtE = effects_[e].maxDeltaT(particles, h);
+        if (subcycle_.valid() && effects_[e].solidOnly())
+        {
+            dtSolid_ = min(dtSolid_, dtE);
+            continue;
+        }
         if (dtE < dt) { dt = dtE; limiter = effects_[e].name(); }
     }
     return dt;
@@ -110,22 +145,41 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     profile_.neighbours += since(t0);
     t0 = clock::now();
 
+    // Solids sub-cycled after the step stay at x^n with u^n in it, and
+    // their effects run in their sub-steps
+    const bool subcycling = subcycle_.valid();
+    auto inStep = [&](const label i)
+    {
+        return particles.moves(i)
+            && !(subcycling && subcycle_->advances(particles, i));
+    };
+    auto runs = [&](const label e)
+    {
+        return !(subcycling && effects_[e].solidOnly());
+    };
+
     // 0. The particles' own state at x^n (the solid's deviatoric stress)
-    forAll(effects_, e) { effects_[e].updateState(particles, nbrs_, dt); }
+    forAll(effects_, e)
+    {
+        if (runs(e)) effects_[e].updateState(particles, nbrs_, dt);
+    }
 
     // 1. Body force (eq. 25)
     acc_ = Zero;
     forAll(effects_, e) { effects_[e].addBodyAcceleration(particles, acc_); }
     #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i) { U[i] += dt*acc_[i]; }
+    for (label i = 0; i < n; ++i) { if (inStep(i)) U[i] += dt*acc_[i]; }
 
     // 2. Neighbour terms from u* (eqs. 26-28), intermediate position (29)
     acc_ = Zero;
-    forAll(effects_, e) { effects_[e].addAcceleration(particles, nbrs_, U, acc_); }
+    forAll(effects_, e)
+    {
+        if (runs(e)) effects_[e].addAcceleration(particles, nbrs_, U, acc_);
+    }
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (particles.moves(i))
+        if (inStep(i))
         {
             U[i] += dt*acc_[i];
             x[i] += dt*U[i];
@@ -162,6 +216,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     };
     auto pOf = [&](const label i) { return eos(i) ? pB[i] : p[i]; };
 
+    if (subcycling) { aWater_.setSize(n); aWater_ = Zero; }
     if (gradient_ == gradientType::symmetric)
     {
         #pragma omp parallel for schedule(static)
@@ -176,7 +231,8 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
                 if (skip(i, j)) continue;
                 gp += (m[j]*(pi + pOf(j)/sqr(rho[j])))*nbrs_.gradW(k);
             }
-            U[i] -= dt*gp;
+            if (inStep(i)) U[i] -= dt*gp;
+            else aWater_[i] = -gp;
         }
     }
     else
@@ -198,7 +254,9 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
                 gp += (Vj*(pOf(j) - pOf(i)))*nbrs_.gradW(k);
                 M += Vj*(nbrs_.gradW(k)*(x[j] - x[i]));
             }
-            U[i] -= dt*(kernelCorrection(M, nDim) & gp)/rho[i];
+            const vector a(-(kernelCorrection(M, nDim) & gp)/rho[i]);
+            if (inStep(i)) U[i] += dt*a;
+            else aWater_[i] = a;
         }
     }
 
@@ -208,7 +266,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (particles.moves(i))
+        if (inStep(i))
         {
             x[i] = xn_[i] + 0.5*dt*(Uadv_[i] + Un_[i]);
         }
@@ -222,6 +280,11 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
         shift_ = Zero;
         effects_[e].shiftPositions(particles, nbrs_, ppe_.freeSurface(), dt, shift_);
         x += shift_;
+    }
+    // The solids over the step, under the water's force of this step
+    if (subcycling)
+    {
+        subcycle_->advance(particles, aWater_, dt, dtSolid_);
     }
     profile_.rest += since(t0);
     ++profile_.nSteps;

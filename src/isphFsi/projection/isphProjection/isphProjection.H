@@ -28,7 +28,11 @@ Description
     0.5 s; corrected: 0.009); with the corrected form the dry dam break
     (L/40) shoots particles out (max |U| 15 m/s, symmetric 2.6 m/s).
 
-    Walls and clamped particles do not move.  The neighbour list is built
+    Walls and clamped particles do not move.  Solids with their own
+    equation of state are advanced by solidSubcycle in sub-steps of their
+    wave-speed bound after the fluid step, with the water's force of the
+    step (timeControl { solidSubcycling false; } puts them in the step, at
+    the solid's bound).  The neighbour list is built
     at x^n and again at x*.  The time step is the smallest of the advection
     bound CFL h / max|u|, each effect's own bound and maxDeltaT; the
     limiting criterion is reported.
@@ -46,6 +50,7 @@ SourceFiles
 #include "sphEffect.H"
 #include "neighbourList.H"
 #include "pressurePoisson.H"
+#include "solidSubcycle.H"
 #include "PtrList.H"
 #include "Enum.H"
 
@@ -86,6 +91,14 @@ private:
     scalar maxDeltaT_;
     gradientType gradient_;
 
+    //- Sub-steps of the solids with their own equation of state (option
+    //  timeControl { solidSubcycling true; }, default on when the scene
+    //  has such a solid), and the solid's time-step bound
+    autoPtr<solidSubcycle> subcycle_;
+    mutable scalar dtSolid_;
+    //- The water's acceleration of each sub-cycled solid particle
+    vectorField aWater_;
+
     // Work fields
     vectorField xn_;
     vectorField Un_;
@@ -117,6 +130,12 @@ public:
 
     const neighbourList& neighbours() const { return nbrs_; }
     const pressurePoisson& ppe() const { return ppe_; }
+
+    //- Solid sub-steps of the last step (0: no sub-cycling)
+    label nSolidSubSteps() const
+    {
+        return subcycle_.valid() ? subcycle_->nSubSteps() : 0;
+    }
 
     //- At a restart: the dry walls of the written surface state
     void restoreDry(const labelList& surfaceState)

@@ -343,6 +343,12 @@ void Foam::sphSystem::evolve()
         << ", solve time " << ppe.lastSolveTime() << " s" << nl
         << "    unknowns " << ppe.nUnknowns() << ", free surface " << nFree
         << nl;
+    if (projection_->nSolidSubSteps() > 0)
+    {
+        Info<< "solids: " << projection_->nSolidSubSteps()
+            << " sub-steps of " << dt/projection_->nSolidSubSteps()
+            << " s (solidStress)" << nl;
+    }
 
     if (!perf.converged || !std::isfinite(perf.finalResidual))
     {

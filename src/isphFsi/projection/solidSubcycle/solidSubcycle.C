@@ -1,0 +1,86 @@
+#include "solidSubcycle.H"
+#include "sphKernel.H"
+
+Foam::solidSubcycle::solidSubcycle
+(
+    const sphKernel& kernel,
+    const sphMaterialList& materials,
+    const PtrList<sphEffect>& effects,
+    const label nDim,
+    const scalar dx
+)
+:
+    materials_(materials),
+    effects_(effects),
+    solids_(nDim, dx),
+    nbrs_(kernel),
+    nSubSteps_(0)
+{}
+
+void Foam::solidSubcycle::advance
+(
+    sphParticles& particles,
+    const vectorField& aWater,
+    const scalar dt,
+    const scalar dtSolid
+)
+{
+    // Copy the solids in
+    label ns = 0;
+    forAll(particles.kind(), i) { if (advances(particles, i)) ++ns; }
+    map_.setSize(ns);
+    ns = 0;
+    forAll(particles.kind(), i) { if (advances(particles, i)) map_[ns++] = i; }
+    solids_.setSize(ns);
+    forAll(map_, s)
+    {
+        const label i = map_[s];
+        solids_.x()[s] = particles.x()[i];
+        solids_.U()[s] = particles.U()[i];
+        solids_.x0()[s] = particles.x0()[i];
+        solids_.m()[s] = particles.m()[i];
+        solids_.rho()[s] = particles.rho()[i];
+        solids_.p()[s] = particles.p()[i];
+        solids_.S()[s] = particles.S()[i];
+        solids_.material()[s] = particles.material()[i];
+        solids_.kind()[s] = particles.kind()[i];
+        solids_.fixed()[s] = particles.fixed()[i];
+        solids_.origId()[s] = particles.origId()[i];
+    }
+
+    nSubSteps_ = max(label(std::ceil(dt/dtSolid - 1e-9)), label(1));
+    const scalar dts = dt/nSubSteps_;
+    vectorField& x = solids_.x();
+    vectorField& U = solids_.U();
+    acc_.setSize(ns);
+    for (label k = 0; k < nSubSteps_; ++k)
+    {
+        xk_ = x;
+        Uk_ = U;
+        nbrs_.build(x, solids_.nDim());
+        forAll(effects_, e) { effects_[e].updateState(solids_, nbrs_, dts); }
+        acc_ = Zero;
+        forAll(effects_, e) { effects_[e].addBodyAcceleration(solids_, acc_); }
+        forAll(effects_, e)
+        {
+            effects_[e].addAcceleration(solids_, nbrs_, U, acc_);
+        }
+        #pragma omp parallel for schedule(static)
+        for (label s = 0; s < ns; ++s)
+        {
+            if (!solids_.moves(s)) continue;
+            U[s] += dts*(acc_[s] + aWater[map_[s]]);
+            x[s] = xk_[s] + 0.5*dts*(U[s] + Uk_[s]);
+        }
+    }
+
+    // Copy the state back
+    forAll(map_, s)
+    {
+        const label i = map_[s];
+        particles.x()[i] = x[s];
+        particles.U()[i] = U[s];
+        particles.p()[i] = solids_.p()[s];
+        particles.S()[i] = solids_.S()[s];
+    }
+}
