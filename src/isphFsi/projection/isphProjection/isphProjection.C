@@ -223,13 +223,18 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
         for (label i = 0; i < n; ++i)
         {
             if (!particles.moves(i)) continue;
-            const scalar pi = pOf(i)/sqr(rho[i]);
+            // (p_a + p_b)/(rho_a rho_b): eq. 33's p_a/rho_a^2 + p_b/rho_b^2
+            // between particles of one density, and the right pair force
+            // across a density jump (water on a solid of rho 2500): the
+            // other form pushes it (rho_s/rho_w + rho_w/rho_s)/2 = 1.45
+            // times too hard
+            const scalar pi = pOf(i);
             vector gp(Zero);
             for (label k = nbrs_.begin(i); k < nbrs_.end(i); ++k)
             {
                 const label j = nbrs_.nbr(k);
                 if (skip(i, j)) continue;
-                gp += (m[j]*(pi + pOf(j)/sqr(rho[j])))*nbrs_.gradW(k);
+                gp += (m[j]*(pi + pOf(j))/(rho[i]*rho[j]))*nbrs_.gradW(k);
             }
             if (inStep(i)) U[i] -= dt*gp;
             else aWater_[i] = -gp;
