@@ -42,7 +42,9 @@ test = '-test' in sys.argv
 
 
 def read_tip(run):
-    path = os.path.join(case, 'runs', run, 'postProcessing', 'tip', '0', 'tip.dat')
+    """Time and tip Dy of runs/<run>, or of this case itself for run ''."""
+    path = os.path.join(case, 'runs', run, 'postProcessing', 'tip', '0', 'tip.dat') \
+        if run else os.path.join(case, 'postProcessing', 'tip', '0', 'tip.dat')
     t, dy = [], []
     with open(path) as f:
         for line in f:
@@ -80,15 +82,7 @@ def spacing(run):
 
 if '-study' in sys.argv:
     # One run (bin/isphStudy): this case's own probe
-    t, dy = [], []
-    with open(os.path.join(case, 'postProcessing', 'tip', '0', 'tip.dat')) as f:
-        for line in f:
-            if line.startswith('#') or not line.strip():
-                continue
-            v = line.split()
-            t.append(float(v[0]))
-            dy.append(float(v[5]))
-    T, cross, amps, growth = analyse(t, dy)
+    T, cross, amps, growth = analyse(*read_tip(''))
     print('period %.4f s, amplitude growth %.2f %%' % (T, 100 * growth))
     print('ERROR period_relative_error %.6g' % ((T - Tref) / Tref))
     sys.exit(0)

@@ -155,22 +155,22 @@ void Foam::sphEffects::solidStress::updateState
     psi_.setSize(nbrs.nPairs());
     rev_.setSize(nbrs.nPairs());
 
-    #pragma omp parallel
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
-        #pragma omp for schedule(static)
-        for (label i = 0; i < n; ++i)
+        const label k0 = nbrs.begin(i), k1 = nbrs.end(i);
+        if (kind[i] != sphParticles::SOLID)
         {
-            const label k0 = nbrs.begin(i), k1 = nbrs.end(i);
-            if (kind[i] != sphParticles::SOLID)
-            {
-                for (label k = k0; k < k1; ++k) { psi_[k] = Zero; rev_[k] = -1; }
-                continue;
-            }
-            // Gradient weights psi_ab over the solid neighbours: grad f_a =
-            // sum_b (f_b - f_a) psi_ab.  Kernel-corrected (Bonet & Lok
-            // 1999): exact for linear fields also on the support cut by
-            // the solid's surface, where the plain sum gives about half
-            // the strain rate
+            for (label k = k0; k < k1; ++k) { psi_[k] = Zero; rev_[k] = -1; }
+            continue;
+        }
+        // Gradient weights psi_ab over the solid neighbours: grad f_a =
+        // sum_b (f_b - f_a) psi_ab.  Kernel-corrected (Bonet & Lok 1999):
+        // exact for linear fields also on the support cut by the solid's
+        // surface, where the plain sum gives about half the strain rate
+        tensor L(tensor::I);
+        if (gradient_ == gradientType::corrected)
+        {
             tensor M(Zero);
             for (label k = k0; k < k1; ++k)
             {
@@ -178,36 +178,26 @@ void Foam::sphEffects::solidStress::updateState
                 if (kind[j] != sphParticles::SOLID) continue;
                 M += m[j]/rho[j]*(nbrs.gradW(k)*(x[j] - x[i]));
             }
-            {
-                const tensor L
-                (
-                    gradient_ == gradientType::plain
-                  ? tensor(tensor::I) : kernelCorrection(M, nDim)
-                );
-                for (label k = k0; k < k1; ++k)
-                {
-                    const label j = nbrs.nbr(k);
-                    psi_[k] =
-                        kind[j] == sphParticles::SOLID
-                      ? m[j]/rho[j]*(L & nbrs.gradW(k)) : vector::zero;
-                }
-            }
-            tensor gradU(Zero);
-            for (label k = k0; k < k1; ++k)
-            {
-                const label j = nbrs.nbr(k);
-                rev_[k] = -1;
-                if (kind[j] != sphParticles::SOLID) continue;
-                gradU += (U[j] - U[i])*psi_[k];
-                for (label q = nbrs.begin(j); q < nbrs.end(j); ++q)
-                {
-                    if (nbrs.nbr(q) == i) { rev_[k] = q; break; }
-                }
-            }
-            gradU_[i] = gradU;
-            S[i] += dt*jaumannRate(S[i], gradU, G_[mat[i]]);
-            p[i] -= dt*Keos_[mat[i]]*tr(gradU);
+            L = kernelCorrection(M, nDim);
         }
+        tensor gradU(Zero);
+        for (label k = k0; k < k1; ++k)
+        {
+            const label j = nbrs.nbr(k);
+            psi_[k] = Zero;
+            rev_[k] = -1;
+            if (kind[j] != sphParticles::SOLID) continue;
+            psi_[k] = m[j]/rho[j]*(L & nbrs.gradW(k));
+            gradU += (U[j] - U[i])*psi_[k];
+            // The pair (b, a) in b's row, for the adjoint divergence
+            for (label q = nbrs.begin(j); q < nbrs.end(j); ++q)
+            {
+                if (nbrs.nbr(q) == i) { rev_[k] = q; break; }
+            }
+        }
+        gradU_[i] = gradU;
+        S[i] += dt*jaumannRate(S[i], gradU, G_[mat[i]]);
+        p[i] -= dt*Keos_[mat[i]]*tr(gradU);
     }
 }
 
@@ -314,10 +304,6 @@ Foam::scalar Foam::sphEffects::solidStress::maxDeltaT
     const scalar h
 ) const
 {
-    scalar c2 = 0;
-    forAll(G_, i)
-    {
-        c2 = max(c2, (4*G_[i]/3 + Keos_[i])/materials_.rho0()[i]);
-    }
-    return c2 > 0 ? factor_*h/Foam::sqrt(c2) : GREAT;
+    const scalar c = max(c_);
+    return c > 0 ? factor_*h/c : GREAT;
 }

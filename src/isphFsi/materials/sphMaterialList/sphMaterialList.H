@@ -49,6 +49,13 @@ public:
     //- Materials whose pressure is their own explicit equation of state
     //  (known values in the pressure Poisson equation)
     const boolList& explicitPressure() const { return explicitPressure_; }
+
+    //- Does particle i carry its own pressure (a solid with its own
+    //  equation of state: the water's moving boundary, sub-cycled)?
+    bool ownPressure(const sphParticles& particles, const label i) const
+    {
+        return explicitPressure_[particles.material()[i]];
+    }
     const labelList& kind() const { return kind_; }
 
     //- Is any material of this kind present?

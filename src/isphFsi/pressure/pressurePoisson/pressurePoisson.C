@@ -74,7 +74,6 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     const scalarList& rho0 = materials.rho0();
     const scalarList& lambda = materials.lambda();
     const scalarList& bulk = materials.bulk();
-    const boolList& explicitP = materials.explicitPressure();
     const scalar W0 = nbrs.kernel().W(0);
 
     divR_.setSize(n);
@@ -90,8 +89,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     for (label i = 0; i < n; ++i)
     {
         boundary_[i] =
-            kind[i] == sphParticles::WALL
-         || (kind[i] == sphParticles::SOLID && explicitP[mat[i]]);
+            kind[i] == sphParticles::WALL || materials.ownPressure(particles, i);
         pushed_[i] = !boundary_[i] && particles.moves(i);
     }
 

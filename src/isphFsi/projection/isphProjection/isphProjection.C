@@ -47,16 +47,9 @@ Foam::isphProjection::isphProjection
     ),
     dtSolid_(GREAT)
 {
-    bool eosSolid = false;
-    forAll(materials, m)
-    {
-        eosSolid = eosSolid
-         || (materials.kind()[m] == sphParticles::SOLID
-          && materials.explicitPressure()[m]);
-    }
     if
     (
-        eosSolid
+        materials.explicitPressure().found(true)
      && sphDict.subDict("timeControl").getOrDefault<bool>
         (
             "solidSubcycling", true
@@ -133,8 +126,6 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     const scalarField& m = particles.m();
     const scalarField& rho = particles.rho();
     scalarField& p = particles.p();
-    const labelList& mat = particles.material();
-    const boolList& explicitP = materials_.explicitPressure();
 
     xn_ = x;
     Un_ = U;
@@ -204,10 +195,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     // solidStress
     const labelList& kind = particles.kind();
     const scalarField& pB = ppe_.boundaryPressure();
-    auto eos = [&](const label i)
-    {
-        return kind[i] == sphParticles::SOLID && explicitP[mat[i]];
-    };
+    auto eos = [&](const label i) { return materials_.ownPressure(particles, i); };
     auto skip = [&](const label i, const label j)
     {
         return

@@ -14,6 +14,7 @@ Foam::solidSubcycle::solidSubcycle
     effects_(effects),
     solids_(nDim, dx),
     nbrs_(kernel),
+    nCloud_(-1),
     nSubSteps_(0)
 {}
 
@@ -25,27 +26,35 @@ void Foam::solidSubcycle::advance
     const scalar dtSolid
 )
 {
-    // Copy the solids in
-    label ns = 0;
-    forAll(particles.kind(), i) { if (advances(particles, i)) ++ns; }
-    map_.setSize(ns);
-    ns = 0;
-    forAll(particles.kind(), i) { if (advances(particles, i)) map_[ns++] = i; }
-    solids_.setSize(ns);
+    // The solids' indices, and their constant data when these change
+    // (the first step; particles are never added or removed in a run)
+    if (nCloud_ != particles.size())
+    {
+        nCloud_ = particles.size();
+        DynamicList<label> map;
+        forAll(particles.kind(), i) { if (advances(particles, i)) map.append(i); }
+        map_.transfer(map);
+        solids_.setSize(map_.size());
+        forAll(map_, s)
+        {
+            const label i = map_[s];
+            solids_.x0()[s] = particles.x0()[i];
+            solids_.m()[s] = particles.m()[i];
+            solids_.rho()[s] = particles.rho()[i];
+            solids_.material()[s] = particles.material()[i];
+            solids_.kind()[s] = particles.kind()[i];
+            solids_.fixed()[s] = particles.fixed()[i];
+            solids_.origId()[s] = particles.origId()[i];
+        }
+    }
+    const label ns = map_.size();
     forAll(map_, s)
     {
         const label i = map_[s];
         solids_.x()[s] = particles.x()[i];
         solids_.U()[s] = particles.U()[i];
-        solids_.x0()[s] = particles.x0()[i];
-        solids_.m()[s] = particles.m()[i];
-        solids_.rho()[s] = particles.rho()[i];
         solids_.p()[s] = particles.p()[i];
         solids_.S()[s] = particles.S()[i];
-        solids_.material()[s] = particles.material()[i];
-        solids_.kind()[s] = particles.kind()[i];
-        solids_.fixed()[s] = particles.fixed()[i];
-        solids_.origId()[s] = particles.origId()[i];
     }
 
     nSubSteps_ = max(label(std::ceil(dt/dtSolid - 1e-9)), label(1));

@@ -49,6 +49,8 @@ class solidSubcycle
     sphParticles solids_;
     labelList map_;
     neighbourList nbrs_;
+    //- Size of the cloud map_ was built for
+    label nCloud_;
 
     // Work fields
     vectorField xk_, Uk_, acc_;
@@ -72,8 +74,7 @@ public:
     //- Is particle i one that this class advances?
     bool advances(const sphParticles& particles, const label i) const
     {
-        return particles.kind()[i] == sphParticles::SOLID
-            && materials_.explicitPressure()[particles.material()[i]];
+        return materials_.ownPressure(particles, i);
     }
 
     //- Advance the solids of particles over dt in sub-steps of at most
