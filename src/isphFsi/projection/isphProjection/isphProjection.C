@@ -38,6 +38,13 @@ Foam::isphProjection::isphProjection
     (
         sphDict.subDict("timeControl").getOrDefault<scalar>("maxDeltaT", GREAT)
     ),
+    maxSolidSubSteps_
+    (
+        sphDict.subDict("timeControl").getOrDefault<label>
+        (
+            "maxSolidSubSteps", 0
+        )
+    ),
     gradient_
     (
         gradientNames.getOrDefault
@@ -65,8 +72,18 @@ Foam::isphProjection::isphProjection
             )
         );
         Info<< "Solids advanced in sub-steps of their own time-step bound"
-            << " within each fluid step (timeControl solidSubcycling)"
-            << endl;
+            << " within each fluid step (timeControl solidSubcycling)";
+        if (maxSolidSubSteps_ > 0)
+        {
+            Info<< ", at most " << maxSolidSubSteps_ << " per step"
+                << " (timeControl maxSolidSubSteps)";
+        }
+        Info<< endl;
+    }
+    else if (maxSolidSubSteps_ > 0)
+    {
+        Info<< "timeControl maxSolidSubSteps " << maxSolidSubSteps_
+            << " unused: no solid is sub-cycled" << endl;
     }
     Info<< "Pressure gradient: " << gradientNames[gradient_] << endl;
     if (CFL_ <= 0 || CFL_ > 1)
@@ -78,6 +95,12 @@ Foam::isphProjection::isphProjection
     {
         FatalIOErrorInFunction(sphDict.subDict("timeControl"))
             << "maxDeltaT must be positive" << exit(FatalIOError);
+    }
+    if (maxSolidSubSteps_ < 0)
+    {
+        FatalIOErrorInFunction(sphDict.subDict("timeControl"))
+            << "maxSolidSubSteps must be 0 (no cap) or positive, not "
+            << maxSolidSubSteps_ << exit(FatalIOError);
     }
 }
 
@@ -109,6 +132,15 @@ Foam::scalar Foam::isphProjection::maxDeltaT
             continue;
         }
         if (dtE < dt) { dt = dtE; limiter = effects_[e].name(); }
+    }
+    if
+    (
+        subcycle_.valid() && maxSolidSubSteps_ > 0
+     && maxSolidSubSteps_*dtSolid_ < dt
+    )
+    {
+        dt = maxSolidSubSteps_*dtSolid_;
+        limiter = "maxSolidSubSteps";
     }
     return dt;
 }

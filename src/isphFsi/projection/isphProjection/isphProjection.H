@@ -34,8 +34,16 @@ Description
     step (timeControl { solidSubcycling false; } puts them in the step, at
     the solid's bound).  The neighbour list is built
     at x^n and again at x*.  The time step is the smallest of the advection
-    bound CFL h / max|u|, each effect's own bound and maxDeltaT; the
-    limiting criterion is reported.
+    bound CFL h / max|u|, each effect's own bound, maxDeltaT and, with
+    timeControl { maxSolidSubSteps N; }, N sub-steps of the solid's bound;
+    the limiting criterion is reported.
+
+    Why the sub-step cap: the coupling is staggered (the water's force is
+    held over the sub-steps), and many sub-steps per fluid step can drive
+    a light, stiff structure unstably.  Measured on seed case C at 8
+    particles across the bar: 14 sub-steps per step blow up at t = 0.171 s;
+    6 (and 4) run to 1 s.  Off (0) by default: the stiff baffle runs
+    stably with 20-123 sub-steps (tests/cases/stabilityStiffBaffle).
 
 SourceFiles
     isphProjection.C
@@ -91,6 +99,8 @@ private:
 
     scalar CFL_;
     scalar maxDeltaT_;
+    //- At most this many solid sub-steps per fluid step (0: no cap)
+    label maxSolidSubSteps_;
     gradientType gradient_;
 
     //- Sub-steps of the solids with their own equation of state (option
