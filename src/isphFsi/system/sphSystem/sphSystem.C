@@ -94,8 +94,7 @@ Foam::sphSystem::sphSystem(const fvMesh& mesh)
     effects_(),
     particles_(nDim_, dx_),
     lastGood_(nDim_, dx_),
-    lastGoodTime_(mesh.time().value()),
-    lastGoodIndex_(mesh.time().timeIndex()),
+    beforeWindow_{{nDim_, dx_}, {nDim_, dx_}},
     cloudIO_(mesh, dict_.getOrDefault<word>("cloudName", "sphCloud")),
     projection_(),
     hasSolid_(materials_.hasKind(sphParticles::SOLID)),
@@ -181,7 +180,9 @@ Foam::sphSystem::sphSystem(const fvMesh& mesh)
     Info<< nl << "Particles: fluid " << nk[0] << ", solid " << nk[1]
         << ", wall " << nk[2] << nl << endl;
 
-    lastGood_.copyState(particles_);
+    lastGood_.take(particles_, mesh.time(), 0);
+    beforeWindow_[0].take(particles_, mesh.time(), 0);
+    beforeWindow_[1].take(particles_, mesh.time(), 0);
 
     // A floating-point trap during a step still writes the last good state
     struct sigaction action;
@@ -301,28 +302,32 @@ void Foam::sphSystem::setDeltaT()
     runTime.setDeltaT(dt, false);
 }
 
-Foam::string Foam::sphSystem::writeLastGood(const string& reason)
+Foam::string Foam::sphSystem::writeState
+(
+    const string& reason,
+    const snapshot& s
+)
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
     const word failedTime(runTime.timeName());
-    particles_.copyState(lastGood_);
-    runTime.setTime(lastGoodTime_, lastGoodIndex_);
+    particles_.copyState(s.state);
+    runTime.setTime(s.time, s.timeIndex);
     cloudIO_.write(particles_, labelList(), hasSolid_);
     runTime.writeNow();
     const string msg
     (
         "Step " + Foam::name(step_) + " to time " + failedTime + " failed: "
       + reason + "\nThe last good state (time " + runTime.timeName()
-      + ", after step " + Foam::name(step_ - 1) + ") has been written to "
+      + ", after step " + Foam::name(s.step) + ") has been written to "
       + runTime.timePath() + "\n"
     );
     return msg;
 }
 
-void Foam::sphSystem::fail(const string& reason)
+void Foam::sphSystem::fail(const string& reason, const snapshot& s)
 {
     trappedSystem = nullptr;
-    const string msg(writeLastGood(reason));
+    const string msg(writeState(reason, s));
     FatalErrorInFunction << msg.c_str() << exit(FatalError);
 }
 
@@ -347,7 +352,8 @@ void Foam::sphSystem::evolve()
             "the run is diverging: its time-step bound fell from "
           + Foam::name(dtRecent) + " s to " + Foam::name(dtBound_)
           + " s (" + limiter_ + ") within "
-          + Foam::name(min(step_ - 1, label(dtHistory_.size()))) + " steps"
+          + Foam::name(min(step_ - 1, label(dtHistory_.size()))) + " steps",
+            beforeWindow_[(step_/dtHistory_.size() + 1) % 2]
         );
     }
     dtHistory_[step_ % dtHistory_.size()] = dtBound_;
@@ -405,9 +411,14 @@ void Foam::sphSystem::evolve()
         << "particles: fluid " << nk[0] << ", solid " << nk[1]
         << ", wall " << nk[2] << nl;
 
-    lastGood_.copyState(particles_);
-    lastGoodTime_ = runTime.value();
-    lastGoodIndex_ = runTime.timeIndex();
+    lastGood_.take(particles_, runTime, step_);
+    if (step_ % dtHistory_.size() == 0)
+    {
+        beforeWindow_[(step_/dtHistory_.size()) % 2].take
+        (
+            particles_, runTime, step_
+        );
+    }
 
     // Progress of long runs: simulated time, share done, time to finish
     const scalar t0 = runTime.startTime().value();

@@ -60,9 +60,34 @@ class sphSystem
     autoPtr<sphKernel> kernel_;
     PtrList<sphEffect> effects_;
     sphParticles particles_;
-    sphParticles lastGood_;
-    scalar lastGoodTime_;
-    label lastGoodIndex_;
+
+    //- A copy of the particle state at the end of a step, written when a
+    //  later step fails
+    struct snapshot
+    {
+        sphParticles state;
+        scalar time;
+        label timeIndex;
+        label step;
+        snapshot(const label nDim, const scalar dx)
+        :
+            state(nDim, dx), time(0), timeIndex(0), step(0)
+        {}
+        void take(const sphParticles& p, const Time& t, const label s)
+        {
+            state.copyState(p);
+            time = t.value();
+            timeIndex = t.timeIndex();
+            step = s;
+        }
+    };
+    //- The state after the last finished step
+    snapshot lastGood_;
+    //- The state every dtHistory_.size() steps, alternately in the two:
+    //  the older one precedes the divergence guard's window, so a blow-up
+    //  (whose first bad step the guard sees only two or three steps
+    //  later) is stopped with a state from before it
+    snapshot beforeWindow_[2];
     sphCloudIO cloudIO_;
     autoPtr<isphProjection> projection_;
     bool hasSolid_;
@@ -85,8 +110,11 @@ class sphSystem
     void buildEffects();
     void checkDomain() const;
 
-    //- Write the last good state and stop with a fatal error
-    void fail(const string& reason);
+    //- Write the state s and stop with a fatal error
+    void fail(const string& reason, const snapshot& s);
+
+    //- Write the state of the last finished step and stop
+    void fail(const string& reason) { fail(reason, lastGood_); }
 
 public:
 
@@ -128,7 +156,13 @@ public:
 
         //- Write the last good state at its time and log why; returns the
         //  message (also used from the floating-point trap)
-        string writeLastGood(const string& reason);
+        string writeLastGood(const string& reason)
+        {
+            return writeState(reason, lastGood_);
+        }
+
+        //- Write the state s at its time; returns the message
+        string writeState(const string& reason, const snapshot& s);
 
     //- Nothing to write through the registry
     virtual bool writeData(Ostream&) const { return true; }
