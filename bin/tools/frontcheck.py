@@ -79,12 +79,14 @@ def check(case, L, g, refPath, Tmin=0.8, Tmax=2.5, Tspeed=1.5, name='damBreak'):
     here = os.path.join(case, 'validation')
     ref = read_reference(refPath)
     rows = []
+    refsAt = {}  # the experiments interpolated at each row's T
     for t, Z in front_history(case):
         T = t * math.sqrt(2 * g / L)
         refs = [v for v in (_interp(p, T) for p in ref.values()) if v is not None]
         lo = min(refs) * (1 - _spread(T)) if refs else float('nan')
         hi = max(refs) * (1 + _spread(T)) if refs else float('nan')
         rows.append((t, T, Z / L, lo, hi))
+        refsAt[T] = refs
 
     out = os.path.join(here, 'front.dat')
     with open(out, 'w') as f:
@@ -104,7 +106,7 @@ def check(case, L, g, refPath, Tmin=0.8, Tmax=2.5, Tspeed=1.5, name='damBreak'):
     # difference from the mean of the experiments available at that T
     devs = []
     for r in checked:
-        refs = [v for v in (_interp(p, r[1]) for p in ref.values()) if v is not None]
+        refs = refsAt[r[1]]
         if refs:
             mean = sum(refs) / len(refs)
             devs.append((r[2] - mean) / mean)
