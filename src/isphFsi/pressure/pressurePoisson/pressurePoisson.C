@@ -37,6 +37,7 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
     assemblyTime_(0),
     solveTime_(0),
     lastSolveTime_(0),
+    nResolves_(0),
     nSolves_(0)
 {
     if (consistency_ == consistencyType::implicit && solver_->needsSymmetric())
@@ -285,6 +286,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         }
         if (nDry == 0) break;
 
+        ++nResolves_;
         markAirSurface();
     }
     perf_.nIterations = nIter;

@@ -169,6 +169,8 @@ private:
     //- Density of the pushed neighbours (the fluid) of each particle
     scalarField rhoPushed_;
     scalar lastSolveTime_;
+    //- Extra solves after walls were found dry, over the run
+    label nResolves_;
     //- Solves so far (for the periodic symmetry check)
     label nSolves_;
 
@@ -301,6 +303,9 @@ public:
 
     //- Wall-clock seconds in the solver in the last step (all passes)
     scalar lastSolveTime() const { return lastSolveTime_; }
+
+    //- Extra solves after walls were found dry, over the run
+    label nResolves() const { return nResolves_; }
 };
 
 } // End namespace Foam

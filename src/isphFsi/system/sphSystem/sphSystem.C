@@ -475,7 +475,10 @@ void Foam::sphSystem::report() const
     if (pr.solid > 0) Info<< pr.solid*share << " %)";
     Info<< nl
         << "    pressure iterations per step "
-        << (pr.nSteps ? scalar(pr.nIterations)/pr.nSteps : 0) << nl
+        << (pr.nSteps ? scalar(pr.nIterations)/pr.nSteps : 0)
+        << ", dry-wall re-solves per step "
+        << (pr.nSteps ? scalar(projection_->ppe().nResolves())/pr.nSteps : 0)
+        << nl
         << "    particle-steps per second per core "
         << (total > 0 ? scalar(n)*pr.nSteps/total/nThreads : 0) << nl
         << "    peak memory " << peakMemoryKb() << " kB ("
