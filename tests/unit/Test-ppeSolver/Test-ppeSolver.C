@@ -365,6 +365,44 @@ int main(int argc, char *argv[])
         );
     }
 
+    // hypre: one solver object through solves of changing size, as the
+    // free surface and dry walls change the unknowns from solve to solve
+    // (GMRES and BiCGSTAB kept their first work vectors: BiCGSTAB then
+    // made no progress in 2,000 iterations on the dam break)
+    {
+        lattice L40(2, 40), L30(2, 30);
+        ppeMatrix A40, A30;
+        scalarField rhs40, rhs30;
+        latticeSystem(L40, 2, 1.3, A40, rhs40);
+        latticeSystem(L30, 2, 1.3, A30, rhs30);
+        for (const word m : {"PCG", "GMRES", "BiCGSTAB", "BoomerAMG"})
+        {
+            dictionary d;
+            d.add("solver", "hypre");
+            d.add("method", m);
+            autoPtr<ppeSolver> s(makeSolver(d, 1e-8));
+            const List<const ppeMatrix*> mats({&A40, &A30, &A40});
+            const List<const scalarField*> rhss({&rhs40, &rhs30, &rhs40});
+            bool ok = true;
+            string worst;
+            forAll(mats, i)
+            {
+                scalarField x(mats[i]->n(), 0);
+                const ppeSolverPerformance perf = s->solve(*mats[i], *rhss[i], x);
+                const scalar res = relResidual(*mats[i], *rhss[i], x);
+                ok = ok && perf.converged && res <= 1e-8;
+                worst += fmt(" %.2e", res);
+            }
+            check
+            (
+                ok,
+                "hypre " + m + fmt(": one object through %.0f, %.0f and %.0f "
+                "unknowns converges each time", A40.n(), A30.n(), A40.n())
+              + " (residuals" + worst + ")"
+            );
+        }
+    }
+
     // Multigrid: the BoomerAMG-preconditioned PCG iteration count does not
     // grow with N (tolerance 1e-6, as in the cases, from p = 0) from 5k to
     // 80k unknowns; diagonally preconditioned CG for comparison

@@ -395,6 +395,68 @@ Foam::ppeSolvers::hypreSolver::hypreSolver(const dictionary& dict)
         }
     }
 
+    makeKrylov();
+
+    Info<< "hypre: method " << methodNames[method_];
+    if (method_ != M_BoomerAMG)
+    {
+        Info<< ", preconditioner " << preconditionerNames[preconditioner_];
+    }
+    if (method_ == M_GMRES) Info<< ", kDim " << kDim_;
+    Info<< ", tolerance " << tolerance_ << ", maxIter " << maxIter_;
+    if (preconditioner_ == P_BoomerAMG) Info<< ", reuseSetup " << reuseSetup_;
+    Info<< nl;
+    if (usesAMG())
+    {
+        Info<< "    amg { coarsening " << coarseningNames[amg_.coarsening]
+            << "; relaxation " << relaxationNames[amg_.relaxation]
+            << "; interpolation " << interpolationNames[amg_.interpolation]
+            << "; strongThreshold " << amg_.strongThreshold
+            << "; cycles " << amg_.cycles
+            << "; cycleType " << cycleNames[amg_.cycleType]
+            << "; aggressiveLevels " << amg_.aggressiveLevels
+            << "; maxElements " << amg_.maxElements
+            << "; maxLevels " << amg_.maxLevels << "; }" << nl;
+    }
+    Info<< endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::ppeSolvers::hypreSolver::~hypreSolver()
+{
+    if (mpiFinalized()) return;
+    fpeGuard guard;
+    impl& I = *impl_;
+    destroyKrylov();
+    if (I.amg) HYPRE_BoomerAMGDestroy(I.amg);
+    impl_.reset();
+    if (--nLive == 0) HYPRE_Finalize();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::ppeSolvers::hypreSolver::destroyKrylov()
+{
+    impl& I = *impl_;
+    if (!I.krylov) return;
+    switch (method_)
+    {
+        case M_PCG: HYPRE_ParCSRPCGDestroy(I.krylov); break;
+        case M_GMRES: HYPRE_ParCSRGMRESDestroy(I.krylov); break;
+        case M_BiCGSTAB: HYPRE_ParCSRBiCGSTABDestroy(I.krylov); break;
+        default: break;
+    }
+    I.krylov = nullptr;
+}
+
+
+void Foam::ppeSolvers::hypreSolver::makeKrylov()
+{
+    destroyKrylov();
+    impl& I = *impl_;
     HYPRE_PtrToParSolverFcn pSolve = nullptr, pSetup = nullptr;
     if (preconditioner_ == P_BoomerAMG)
     {
@@ -441,56 +503,8 @@ Foam::ppeSolvers::hypreSolver::hypreSolver(const dictionary& dict)
         default:
             break;
     }
-
-    Info<< "hypre: method " << methodNames[method_];
-    if (method_ != M_BoomerAMG)
-    {
-        Info<< ", preconditioner " << preconditionerNames[preconditioner_];
-    }
-    if (method_ == M_GMRES) Info<< ", kDim " << kDim_;
-    Info<< ", tolerance " << tolerance_ << ", maxIter " << maxIter_;
-    if (preconditioner_ == P_BoomerAMG) Info<< ", reuseSetup " << reuseSetup_;
-    Info<< nl;
-    if (usesAMG())
-    {
-        Info<< "    amg { coarsening " << coarseningNames[amg_.coarsening]
-            << "; relaxation " << relaxationNames[amg_.relaxation]
-            << "; interpolation " << interpolationNames[amg_.interpolation]
-            << "; strongThreshold " << amg_.strongThreshold
-            << "; cycles " << amg_.cycles
-            << "; cycleType " << cycleNames[amg_.cycleType]
-            << "; aggressiveLevels " << amg_.aggressiveLevels
-            << "; maxElements " << amg_.maxElements
-            << "; maxLevels " << amg_.maxLevels << "; }" << nl;
-    }
-    Info<< endl;
 }
 
-
-// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
-
-Foam::ppeSolvers::hypreSolver::~hypreSolver()
-{
-    if (mpiFinalized()) return;
-    fpeGuard guard;
-    impl& I = *impl_;
-    if (I.krylov)
-    {
-        switch (method_)
-        {
-            case M_PCG: HYPRE_ParCSRPCGDestroy(I.krylov); break;
-            case M_GMRES: HYPRE_ParCSRGMRESDestroy(I.krylov); break;
-            case M_BiCGSTAB: HYPRE_ParCSRBiCGSTABDestroy(I.krylov); break;
-            default: break;
-        }
-    }
-    if (I.amg) HYPRE_BoomerAMGDestroy(I.amg);
-    impl_.reset();
-    if (--nLive == 0) HYPRE_Finalize();
-}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::ppeSolvers::hypreSolver::nSetups() const
 {
@@ -534,6 +548,7 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
 
     if (n != I.n)
     {
+        makeKrylov();
         I.rows.resize(n);
         for (label r = 0; r < n; ++r) I.rows[r] = r;
         I.makeVector(I.b, n);

@@ -164,6 +164,14 @@ private:
         return method_ == M_BoomerAMG || preconditioner_ == P_BoomerAMG;
     }
 
+    //- (Re)create the Krylov solver object with its settings.  hypre's
+    //  GMRES and BiCGSTAB allocate their work vectors at the first set-up
+    //  only, so a solve of another size needs a new object (measured: with
+    //  the old one BiCGSTAB made no progress in 2,000 iterations on the dam
+    //  break's second pass, whose walls had dried)
+    void makeKrylov();
+    void destroyKrylov();
+
 public:
 
     TypeName("hypre");
