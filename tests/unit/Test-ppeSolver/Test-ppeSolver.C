@@ -368,7 +368,8 @@ int main(int argc, char *argv[])
     // hypre: one solver object through solves of changing size, as the
     // free surface and dry walls change the unknowns from solve to solve
     // (GMRES and BiCGSTAB kept their first work vectors: BiCGSTAB then
-    // made no progress in 2,000 iterations on the dam break)
+    // made no progress in 2,000 iterations on the dam break); growing
+    // beyond the first size and shrinking again
     {
         lattice L40(2, 40), L30(2, 30);
         ppeMatrix A40, A30;
@@ -381,8 +382,8 @@ int main(int argc, char *argv[])
             d.add("solver", "hypre");
             d.add("method", m);
             autoPtr<ppeSolver> s(makeSolver(d, 1e-8));
-            const List<const ppeMatrix*> mats({&A40, &A30, &A40});
-            const List<const scalarField*> rhss({&rhs40, &rhs30, &rhs40});
+            const List<const ppeMatrix*> mats({&A30, &A40, &A30});
+            const List<const scalarField*> rhss({&rhs30, &rhs40, &rhs30});
             bool ok = true;
             string worst;
             forAll(mats, i)
@@ -397,7 +398,7 @@ int main(int argc, char *argv[])
             (
                 ok,
                 "hypre " + m + fmt(": one object through %.0f, %.0f and %.0f "
-                "unknowns converges each time", A40.n(), A30.n(), A40.n())
+                "unknowns converges each time", A30.n(), A40.n(), A30.n())
               + " (residuals" + worst + ")"
             );
         }
