@@ -8,6 +8,7 @@ Foam::isphProjection::gradientNames
 ({
     { gradientType::symmetric, "symmetric" },
     { gradientType::corrected, "corrected" },
+    { gradientType::difference, "difference" },
 });
 
 namespace
@@ -262,9 +263,10 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     }
     else
     {
-        // Difference form with the kernel-gradient correction of Bonet &
-        // Lok (1999): exact for a linear pressure also where the support is
-        // cut by the free surface
+        // Difference form, with the kernel-gradient correction of Bonet &
+        // Lok (1999) ('corrected': exact for a linear pressure also where
+        // the support is cut by the free surface) or without it
+        const bool correct = gradient_ == gradientType::corrected;
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
@@ -277,9 +279,14 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
                 if (skip(i, j)) continue;
                 const scalar Vj = m[j]/rho[j];
                 gp += (Vj*(pOf(j) - pOf(i)))*nbrs_.gradW(k);
-                M += Vj*(nbrs_.gradW(k)*(x[j] - x[i]));
+                if (correct) M += Vj*(nbrs_.gradW(k)*(x[j] - x[i]));
             }
-            const vector a(-(kernelCorrection(M, nDim) & gp)/rho[i]);
+            const vector a
+            (
+                correct
+              ? vector(-(kernelCorrection(M, nDim) & gp)/rho[i])
+              : vector(-gp/rho[i])
+            );
             if (inStep(i)) U[i] += dt*a;
             else aWater_[i] = a;
         }
