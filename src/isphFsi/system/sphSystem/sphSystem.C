@@ -353,7 +353,8 @@ void Foam::sphSystem::evolve()
           + Foam::name(dtRecent) + " s to " + Foam::name(dtBound_)
           + " s (" + limiter_ + ") within "
           + Foam::name(min(step_ - 1, label(dtHistory_.size()))) + " steps",
-            beforeWindow_[(step_/dtHistory_.size() + 1) % 2]
+            // the slot not refreshed since the window began
+            windowSlot(step_ + dtHistory_.size())
         );
     }
     dtHistory_[step_ % dtHistory_.size()] = dtBound_;
@@ -414,10 +415,7 @@ void Foam::sphSystem::evolve()
     lastGood_.take(particles_, runTime, step_);
     if (step_ % dtHistory_.size() == 0)
     {
-        beforeWindow_[(step_/dtHistory_.size()) % 2].take
-        (
-            particles_, runTime, step_
-        );
+        windowSlot(step_).take(particles_, runTime, step_);
     }
 
     // Progress of long runs: simulated time, share done, time to finish

@@ -88,6 +88,11 @@ class sphSystem
     //  (whose first bad step the guard sees only two or three steps
     //  later) is stopped with a state from before it
     snapshot beforeWindow_[2];
+    //- The slot of beforeWindow_ for the snapshot of step k
+    snapshot& windowSlot(const label k)
+    {
+        return beforeWindow_[(k/label(dtHistory_.size())) % 2];
+    }
     sphCloudIO cloudIO_;
     autoPtr<isphProjection> projection_;
     bool hasSolid_;
@@ -109,6 +114,9 @@ class sphSystem
 
     void buildEffects();
     void checkDomain() const;
+
+    //- Write the state s at its time; returns the message
+    string writeState(const string& reason, const snapshot& s);
 
     //- Write the state s and stop with a fatal error
     void fail(const string& reason, const snapshot& s);
@@ -160,9 +168,6 @@ public:
         {
             return writeState(reason, lastGood_);
         }
-
-        //- Write the state s at its time; returns the message
-        string writeState(const string& reason, const snapshot& s);
 
     //- Nothing to write through the registry
     virtual bool writeData(Ostream&) const { return true; }
