@@ -46,6 +46,18 @@ struct ppeMatrix
     DynamicList<scalar> val;
     label n() const { return rowStart.size() - 1; }
 
+    //- Index of entry (r, c) in a row sorted by column (c must be there)
+    label find(const label r, const label c) const
+    {
+        label lo = rowStart[r], hi = rowStart[r + 1] - 1;
+        while (lo < hi)
+        {
+            const label mid = (lo + hi)/2;
+            if (col[mid] < c) lo = mid + 1; else hi = mid;
+        }
+        return lo;
+    }
+
     //- max |a_ij - a_ji| / max |a_ij| (0: symmetric); O(nnz x row length)
     scalar asymmetry() const
     {

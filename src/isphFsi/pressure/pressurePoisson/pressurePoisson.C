@@ -34,6 +34,7 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
         )
     ),
     surfaceOffset_(dict.getOrDefault<scalar>("freeSurfaceOffset", 0)),
+    levelTerm_(dict.getOrDefault<bool>("levelTerm", false)),
     assemblyTime_(0),
     solveTime_(0),
     lastSolveTime_(0),
@@ -47,6 +48,13 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
             << " use a solver for unsymmetric matrices (BiCGSTAB) or"
             << " surfaceConsistency deferred" << exit(FatalIOError);
     }
+    if (levelTerm_ && solver_->needsSymmetric())
+    {
+        FatalIOErrorInFunction(dict)
+            << "levelTerm makes the matrix unsymmetric: use a solver for"
+            << " unsymmetric matrices (BiCGSTAB, or hypre with method"
+            << " BiCGSTAB or GMRES)" << exit(FatalIOError);
+    }
     if (surfaceOffset_ < 0 || surfaceOffset_ > 1)
     {
         FatalIOErrorInFunction(dict)
@@ -58,7 +66,8 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
         << ", dryWalls " << (dryWalls_ ? "on" : "off")
         << ", densityCorrection " << alpha_
         << ", surfaceConsistency " << consistencyNames[consistency_]
-        << ", freeSurfaceOffset " << surfaceOffset_ << endl;
+        << ", freeSurfaceOffset " << surfaceOffset_
+        << ", levelTerm " << (levelTerm_ ? "on" : "off") << endl;
 }
 
 const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
@@ -213,6 +222,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         {
             addSurfaceConsistency(particles, nbrs, p);
         }
+        if (levelTerm_) addLevelTerm(particles, nbrs);
 
         x_.setSize(nRows);
         #pragma omp parallel for schedule(static)
@@ -237,10 +247,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             if (K > 0)
             {
                 const scalar c = m[i]/(K*dt*dt);
-                for (label q = A_.rowStart[r]; q < A_.rowStart[r + 1]; ++q)
-                {
-                    if (A_.col[q] == r) { A_.val[q] += c; break; }
-                }
+                A_.val[A_.find(r, r)] += c;
                 b_[r] += c*p[i];
             }
         }
@@ -402,7 +409,6 @@ void Foam::pressurePoisson::addSurfaceConsistency
         const vector cK(kernelCorrection(M, nDim).T() & c);
 
         // Row -= c . G_a p,  G_a p = K sum_b V_b (p_b - p_a) grad W_ab
-        const label start = A_.rowStart[r], end = A_.rowStart[r + 1];
         scalar diag = 0, bCorr = 0;
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
@@ -412,17 +418,7 @@ void Foam::pressurePoisson::addSurfaceConsistency
             if (implicit)
             {
                 diag += w;
-                if (row_[j] >= 0)
-                {
-                    // The row is sorted by column
-                    label lo = start, hi = end - 1;
-                    while (lo < hi)
-                    {
-                        const label mid = (lo + hi)/2;
-                        if (A_.col[mid] < row_[j]) lo = mid + 1; else hi = mid;
-                    }
-                    A_.val[lo] -= w;
-                }
+                if (row_[j] >= 0) A_.val[A_.find(r, row_[j])] -= w;
             }
             else
             {
@@ -435,15 +431,70 @@ void Foam::pressurePoisson::addSurfaceConsistency
         }
         if (implicit)
         {
-            for (label q = start; q < end; ++q)
-            {
-                if (A_.col[q] == r) { A_.val[q] += diag; break; }
-            }
+            A_.val[A_.find(r, r)] += diag;
         }
         else
         {
             b_[r] += bCorr;
         }
+    }
+}
+
+
+void Foam::pressurePoisson::addLevelTerm
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs
+)
+{
+    const label n = particles.size();
+    const scalarField& m = particles.m();
+    const scalarField& rho = particles.rho();
+    const bool known = pSurface_.size() == n;
+
+    // h_a = 2/rho_a sum_b V_b grad W_ab over the pairs the gradient uses
+    // (dry walls are air): the symmetric gradient is the difference form
+    // plus p_a h_a
+    levelH_.setSize(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        levelH_[i] = Zero;
+        if (!pushed_[i]) continue;
+        vector g(Zero);
+        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+        {
+            const label j = nbrs.nbr(k);
+            if (dry(particles, j)) continue;
+            g += (m[j]/rho[j])*nbrs.gradW(k);
+        }
+        levelH_[i] = (2/rho[i])*g;
+    }
+
+    // Row += scale_a sum_b V_b (c_a - c_b) . grad W_ab, c = p h on the
+    // pushed particles: eq. 30's divergence of the level part of the
+    // correction, over the pairs of eq. 30
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const label r = row_[i];
+        if (r < 0) continue;
+        const scalar scale = boundary_[i] ? m[i]/rho[i]*rhoPushed_[i] : m[i];
+        scalar diag = 0, bKnown = 0;
+        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+        {
+            const label j = nbrs.nbr(k);
+            if (boundary_[i] && !pushed_[j]) continue;
+            const scalar Vj = m[j]/rho[j];
+            const vector& gW = nbrs.gradW(k);
+            if (pushed_[i]) diag += Vj*(levelH_[i] & gW);
+            if (!pushed_[j]) continue;
+            const scalar w = scale*Vj*(levelH_[j] & gW);
+            if (row_[j] >= 0) A_.val[A_.find(r, row_[j])] -= w;
+            else if (known) bKnown += w*pSurface_[j];
+        }
+        A_.val[A_.find(r, r)] += scale*diag;
+        b_[r] += bKnown;
     }
 }
 

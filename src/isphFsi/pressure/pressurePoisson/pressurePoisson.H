@@ -146,6 +146,9 @@ private:
     consistencyType consistency_;
     scalar surfaceOffset_;
     scalarField pSurface_;
+    //- The symmetric gradient's level part in the operator (levelTerm)
+    bool levelTerm_;
+    vectorField levelH_;
 
     //- Row of each particle; -1 free surface, -2 inactive
     labelList row_;
@@ -205,6 +208,10 @@ private:
         const neighbourList& nbrs,
         const scalarField& pOld
     );
+
+    //- Add the divergence of the symmetric gradient's level part p_a h_a
+    //  to the rows (levelTerm; unsymmetric)
+    void addLevelTerm(const sphParticles& particles, const neighbourList& nbrs);
 
 public:
 
