@@ -337,7 +337,7 @@ Foam::ppeSolvers::hypreSolver::amgControls::amgControls(const dictionary& d)
 Foam::ppeSolvers::hypreSolver::hypreSolver(const dictionary& dict)
 :
     ppeSolver(dict),
-    method_(methodNames.getOrDefault("method", dict, M_PCG)),
+    method_(methodNames.getOrDefault("method", dict, M_BiCGSTAB)),
     preconditioner_
     (
         preconditionerNames.getOrDefault("preconditioner", dict, P_BoomerAMG)

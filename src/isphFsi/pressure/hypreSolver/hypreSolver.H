@@ -46,14 +46,18 @@ Description
     11.6 s without; PCG then takes 12 iterations on 2D lattices from 5k to
     80k unknowns (6-7 without), 8-9 in 3D.
 
-    The default pressure solver (ppeSolver::New).
+    The default pressure solver (ppeSolver::New), with method BiCGSTAB:
+    the matrix with the symmetric gradient's level term (pressurePoisson,
+    levelTerm full, the default) is unsymmetric, and on the 2D dam break
+    BiCGSTAB was the cheapest method per step from 24k particles on
+    (4.7-8.7 iterations per step at 7k-337k; README, Performance).
 
     Dictionary (sphProperties), with the defaults:
     \verbatim
     pressure
     {
         solver          hypre;
-        method          PCG;        // GMRES, BiCGSTAB, BoomerAMG
+        method          BiCGSTAB;   // PCG, GMRES, BoomerAMG
         preconditioner  BoomerAMG;  // diagonal, none (Krylov methods)
         tolerance       1e-6;
         maxIter         2000;

@@ -28,11 +28,12 @@ Foam::ppeSolver::ppeSolver(const dictionary& dict)
 
 Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
 {
-    // hypre (PCG + BoomerAMG) by default: on the 2D dam break at
-    // dx = 0.01 (24k particles, one core) it takes 10-20 iterations per
-    // step where CG takes 579, and 0.7 of CG's CPU time; at 5k-15k
-    // particles (the tutorials, which name CG) CG is 7-15 % faster.  CG,
-    // BiCGSTAB and relaxedJacobi stay selectable
+    // hypre (BiCGSTAB + BoomerAMG) by default: on the 2D dam break it
+    // takes 5-9 iterations per step at 7k-337k particles where CG takes
+    // 156-1842, and from 24k on the least CPU time per step of all
+    // (README, Performance); it solves the unsymmetric matrix of the
+    // default levelTerm full.  CG, BiCGSTAB and relaxedJacobi stay
+    // selectable
     const word solverType(dict.getOrDefault<word>("solver", "hypre"));
 
     Info<< "Selecting pressure solver " << solverType << endl;

@@ -12,7 +12,20 @@ Foam::pressurePoisson::consistencyNames
     { consistencyType::deferred, "deferred" },
 });
 
-Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
+const Foam::Enum<Foam::pressurePoisson::levelType>
+Foam::pressurePoisson::levelNames
+({
+    { levelType::none, "none" },
+    { levelType::diagonal, "diagonal" },
+    { levelType::full, "full" },
+});
+
+Foam::pressurePoisson::pressurePoisson
+(
+    const dictionary& dict,
+    const label nDim,
+    const bool symmetricGradient
+)
 :
     dict_(dict),
     solver_(ppeSolver::New(dict)),
@@ -34,7 +47,14 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
         )
     ),
     surfaceOffset_(dict.getOrDefault<scalar>("freeSurfaceOffset", 0)),
-    levelTerm_(dict.getOrDefault<bool>("levelTerm", false)),
+    level_
+    (
+        levelNames.getOrDefault
+        (
+            "levelTerm", dict,
+            symmetricGradient ? levelType::full : levelType::none
+        )
+    ),
     assemblyTime_(0),
     solveTime_(0),
     lastSolveTime_(0),
@@ -48,12 +68,21 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
             << " use a solver for unsymmetric matrices (BiCGSTAB) or"
             << " surfaceConsistency deferred" << exit(FatalIOError);
     }
-    if (levelTerm_ && solver_->needsSymmetric())
+    if (level_ != levelType::none && !symmetricGradient)
     {
         FatalIOErrorInFunction(dict)
-            << "levelTerm makes the matrix unsymmetric: use a solver for"
+            << "levelTerm " << levelNames[level_] << " is the level part of"
+            << " the symmetric pressure gradient: use it with gradient"
+            << " symmetric, or levelTerm none" << exit(FatalIOError);
+    }
+    if (level_ == levelType::full && solver_->needsSymmetric())
+    {
+        FatalIOErrorInFunction(dict)
+            << "levelTerm full makes the matrix unsymmetric: use a solver for"
             << " unsymmetric matrices (BiCGSTAB, or hypre with method"
-            << " BiCGSTAB or GMRES)" << exit(FatalIOError);
+            << " BiCGSTAB or GMRES, the default), or levelTerm diagonal or"
+            << " none (see pressurePoisson.H for what they cost)"
+            << exit(FatalIOError);
     }
     if (surfaceOffset_ < 0 || surfaceOffset_ > 1)
     {
@@ -67,7 +96,7 @@ Foam::pressurePoisson::pressurePoisson(const dictionary& dict, const label nDim)
         << ", densityCorrection " << alpha_
         << ", surfaceConsistency " << consistencyNames[consistency_]
         << ", freeSurfaceOffset " << surfaceOffset_
-        << ", levelTerm " << (levelTerm_ ? "on" : "off") << endl;
+        << ", levelTerm " << levelNames[level_] << endl;
 }
 
 const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
@@ -222,7 +251,7 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
         {
             addSurfaceConsistency(particles, nbrs, p);
         }
-        if (levelTerm_) addLevelTerm(particles, nbrs);
+        if (level_ != levelType::none) addLevelTerm(particles, nbrs);
 
         x_.setSize(nRows);
         #pragma omp parallel for schedule(static)
@@ -451,6 +480,7 @@ void Foam::pressurePoisson::addLevelTerm
     const scalarField& m = particles.m();
     const scalarField& rho = particles.rho();
     const bool known = pSurface_.size() == n;
+    const bool full = level_ == levelType::full;
 
     // h_a = 2/rho_a sum_b V_b grad W_ab over the pairs the gradient uses
     // (dry walls are air): the symmetric gradient is the difference form
@@ -473,7 +503,8 @@ void Foam::pressurePoisson::addLevelTerm
 
     // Row += scale_a sum_b V_b (c_a - c_b) . grad W_ab, c = p h on the
     // pushed particles: eq. 30's divergence of the level part of the
-    // correction, over the pairs of eq. 30
+    // correction, over the pairs of eq. 30.  'diagonal' keeps c_a only
+    // (the particle's own level force; the matrix stays symmetric)
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -488,7 +519,7 @@ void Foam::pressurePoisson::addLevelTerm
             const scalar Vj = m[j]/rho[j];
             const vector& gW = nbrs.gradW(k);
             if (pushed_[i]) diag += Vj*(levelH_[i] & gW);
-            if (!pushed_[j]) continue;
+            if (!pushed_[j] || !full) continue;
             const scalar w = scale*Vj*(levelH_[j] & gW);
             if (row_[j] >= 0) A_.val[A_.find(r, row_[j])] -= w;
             else if (known) bKnown += w*pSurface_[j];

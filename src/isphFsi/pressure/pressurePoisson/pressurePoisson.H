@@ -68,6 +68,33 @@ Description
                      2D dam-break benchmark dx = 0.01 m, CG iterations per
                      step 348 -> 579 and run time 125 -> 175 s (one core).
 
+    The symmetric gradient's level term (levelTerm full, the default with
+    pressure { gradient symmetric; }).  The correction applies
+        G_a p = sum_b V_b (p_a + p_b)/rho_a grad W_ab
+              = sum_b V_b (p_b - p_a)/rho_a grad W_ab + p_a h_a,
+        h_a = 2/rho_a sum_b V_b grad W_ab,
+    and h_a is not zero on an irregular lattice: a uniform pressure pushes.
+    Eq. 32 is a Laplacian of the difference part only, so the divergence
+    of p_a h_a is left in the velocity and the next step's source (30)
+    answers it: p^{n+1} = p_flow + (I - L^-1 D G) p^n, which flips the
+    pressure from step to step wherever L^-1 D G has eigenvalues near 2.
+    Measured on the 4 m x 3 m dam break (mean p of the water in the bottom
+    0.25 m x 0.25 m corner over 18 steps from 0.2 s): the flip is 0.8 % of
+    p at dx = 0.01 m, 12-22 % at 0.005 m, and at 0.0025 m it grows until the
+    run diverges (t = 0.142 s); by 0.3 s at 0.005 m the water under the
+    column is at 0.5 kPa instead of about 14 kPa.  'full' adds the term's
+    divergence to the rows (eq. 30's pairs):
+        + scale_a sum_b V_b (p_a h_a - p_b h_b) . grad W_ab
+    (the diagonal gets h_a . sum_b V_b grad W_ab; no new entries; the
+    matrix is unsymmetric, so hypre BiCGSTAB or GMRES, or BiCGSTAB).  Then
+    the pressure solved for is the one the gradient applies: flip 0.3 %,
+    14.5 kPa under the column at 0.3 s, iterations per step unchanged
+    (13.8 against 13.6 with hypre BiCGSTAB).  'diagonal' keeps p_a h_a only
+    (symmetric): flip 0.8 %, but the dam break at L/40 runs 5 % ahead of
+    the experiments' envelope (full: 1.6 %, none: 1.9 %).  'none' is the
+    scheme before 2026-12-13 (what CG needs with the symmetric gradient).
+    With the corrected or difference gradient there is no level part.
+
     Free surface (options, default off).  At rest the pressure is linear,
     but eq. 32 is not zero for a linear p in the rows next to the surface:
     their supports miss the layer above the surface particles.  The
@@ -98,7 +125,8 @@ Description
     \verbatim
     pressure
     {
-        solver          hypre;      // default; CG, BiCGSTAB, relaxedJacobi
+        solver          hypre;      // default (BiCGSTAB); CG, BiCGSTAB,
+                                    // relaxedJacobi
         tolerance       1e-6;
         freeSurfaceThreshold 1.5;   // default by dimension
         clampNegative   true;       // p = max(p, 0) on fluid and walls
@@ -106,6 +134,7 @@ Description
         dryWalls        true;       // walls in suction are dry (re-solve)
         surfaceConsistency none;    // none | implicit | deferred
         freeSurfaceOffset 0;        // p = 0 this share of dx beyond
+        levelTerm       full;       // none | diagonal (symmetric gradient)
     }
     \endverbatim
 
@@ -135,6 +164,10 @@ public:
     enum class consistencyType { none, implicit, deferred };
     static const Enum<consistencyType> consistencyNames;
 
+    //- The symmetric gradient's level part in the rows
+    enum class levelType { none, diagonal, full };
+    static const Enum<levelType> levelNames;
+
 private:
 
     const dictionary& dict_;
@@ -147,7 +180,7 @@ private:
     scalar surfaceOffset_;
     scalarField pSurface_;
     //- The symmetric gradient's level part in the operator (levelTerm)
-    bool levelTerm_;
+    levelType level_;
     vectorField levelH_;
 
     //- Row of each particle; -1 free surface, -2 inactive
@@ -210,12 +243,19 @@ private:
     );
 
     //- Add the divergence of the symmetric gradient's level part p_a h_a
-    //  to the rows (levelTerm; unsymmetric)
+    //  to the rows (levelTerm; 'full' is unsymmetric)
     void addLevelTerm(const sphParticles& particles, const neighbourList& nbrs);
 
 public:
 
-    pressurePoisson(const dictionary& dict, const label nDim);
+    //- symmetricGradient: the correction uses the symmetric gradient
+    //  (levelTerm applies)
+    pressurePoisson
+    (
+        const dictionary& dict,
+        const label nDim,
+        const bool symmetricGradient
+    );
 
     pressurePoisson(const pressurePoisson&) = delete;
     void operator=(const pressurePoisson&) = delete;

@@ -33,7 +33,6 @@ Foam::isphProjection::isphProjection
     materials_(materials),
     effects_(effects),
     nbrs_(kernel),
-    ppe_(sphDict.subDict("pressure"), nDim),
     CFL_(sphDict.subDict("timeControl").getOrDefault<scalar>("CFL", 0.2)),
     maxDeltaT_
     (
@@ -53,6 +52,7 @@ Foam::isphProjection::isphProjection
             "gradient", sphDict.subDict("pressure"), gradientType::symmetric
         )
     ),
+    ppe_(sphDict.subDict("pressure"), nDim, gradient_ == gradientType::symmetric),
     dtSolid_(GREAT)
 {
     if
