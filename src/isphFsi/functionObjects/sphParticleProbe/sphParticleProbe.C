@@ -74,7 +74,7 @@ void Foam::functionObjects::sphParticleProbe::locate()
     }
 
     file_.reset(createFile(name()).ptr());
-    writeHeader(file_(), "Particle probe: position x, displacement D = x - x0, velocity U");
+    writeHeader(file_(), "Particle probe: position x, displacement D = x - x0, velocity U, pressure p");
     forAll(origIds_, k)
     {
         writeHeaderValue(file_(), "particle " + Foam::name(k) + " origId", origIds_[k]);
@@ -89,6 +89,7 @@ void Foam::functionObjects::sphParticleProbe::locate()
         writeTabbed(file_(), "Dz" + s);
         writeTabbed(file_(), "Ux" + s); writeTabbed(file_(), "Uy" + s);
         writeTabbed(file_(), "Uz" + s);
+        writeTabbed(file_(), "p" + s);
     }
     file_() << endl;
 }
@@ -115,7 +116,8 @@ bool Foam::functionObjects::sphParticleProbe::execute()
         const vector& U = P.U()[i];
         os  << tab << x.x() << tab << x.y() << tab << x.z()
             << tab << D.x() << tab << D.y() << tab << D.z()
-            << tab << U.x() << tab << U.y() << tab << U.z();
+            << tab << U.x() << tab << U.y() << tab << U.z()
+            << tab << P.p()[i];
     }
     os  << endl;
     return true;

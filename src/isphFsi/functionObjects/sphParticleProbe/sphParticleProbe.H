@@ -4,8 +4,9 @@ Class
 
 Description
     Writes the time history of chosen particles of an isphFsiFoam run: for
-    each, its position x and displacement D = x - x0 (and velocity), one row
-    per step, to postProcessing/<name>/<startTime>/<name>.dat with a header.
+    each, its position x, displacement D = x - x0 and velocity, one row
+    per step, and its pressure p (a wall particle's: the pressure a sensor
+    in the wall reads), to postProcessing/<name>/<startTime>/<name>.dat with a header.
     Particles are given by the points nearest to which they start (the
     particle of the given material nearest to each point at the first step).
 
