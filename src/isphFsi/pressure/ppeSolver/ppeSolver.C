@@ -31,8 +31,8 @@ Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
     // hypre (BiCGSTAB + BoomerAMG) by default: on the 2D dam break it
     // takes 5-9 iterations per step at 7k-337k particles where CG takes
     // 156-1842, and from 24k on the least CPU time per step of all
-    // (README, Performance); it solves the unsymmetric matrix of the
-    // default levelTerm full.  CG, BiCGSTAB and relaxedJacobi stay
+    // (README, Performance); it solves the unsymmetric matrix of
+    // levelTerm full.  CG, BiCGSTAB and relaxedJacobi stay
     // selectable
     const word solverType(dict.getOrDefault<word>("solver", "hypre"));
 

@@ -49,11 +49,7 @@ Foam::pressurePoisson::pressurePoisson
     surfaceOffset_(dict.getOrDefault<scalar>("freeSurfaceOffset", 0)),
     level_
     (
-        levelNames.getOrDefault
-        (
-            "levelTerm", dict,
-            symmetricGradient ? levelType::full : levelType::none
-        )
+        levelNames.getOrDefault("levelTerm", dict, levelType::none)
     ),
     assemblyTime_(0),
     solveTime_(0),
@@ -80,8 +76,8 @@ Foam::pressurePoisson::pressurePoisson
         FatalIOErrorInFunction(dict)
             << "levelTerm full makes the matrix unsymmetric: use a solver for"
             << " unsymmetric matrices (BiCGSTAB, or hypre with method"
-            << " BiCGSTAB or GMRES, the default), or levelTerm diagonal or"
-            << " none (see pressurePoisson.H for what they cost)"
+            << " BiCGSTAB or GMRES), or levelTerm diagonal or none (see"
+            << " pressurePoisson.H for what they cost)"
             << exit(FatalIOError);
     }
     if (surfaceOffset_ < 0 || surfaceOffset_ > 1)

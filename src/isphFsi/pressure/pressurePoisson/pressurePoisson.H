@@ -68,8 +68,8 @@ Description
                      2D dam-break benchmark dx = 0.01 m, CG iterations per
                      step 348 -> 579 and run time 125 -> 175 s (one core).
 
-    The symmetric gradient's level term (levelTerm full, the default with
-    pressure { gradient symmetric; }).  The correction applies
+    The symmetric gradient's level term (option levelTerm, default none;
+    with pressure { gradient symmetric; } only).  The correction applies
         G_a p = sum_b V_b (p_a + p_b)/rho_a grad W_ab
               = sum_b V_b (p_b - p_a)/rho_a grad W_ab + p_a h_a,
         h_a = 2/rho_a sum_b V_b grad W_ab,
@@ -91,8 +91,18 @@ Description
     14.5 kPa under the column at 0.3 s, iterations per step unchanged
     (13.8 against 13.6 with hypre BiCGSTAB).  'diagonal' keeps p_a h_a only
     (symmetric): flip 0.8 %, but the dam break at L/40 runs 5 % ahead of
-    the experiments' envelope (full: 1.6 %, none: 1.9 %).  'none' is the
-    scheme before 2026-12-13 (what CG needs with the symmetric gradient).
+    the experiments' envelope (full: 1.6 %, none: 1.9 %).
+    Why 'none' stays the default: the level part's push, left explicit,
+    also keeps particles apart where the flow squeezes them slowly; with
+    'full' the pressure answers that push too.  Measured on the baffle with
+    E raised 100 times (tests/cases/stabilityStiffBaffle, with particle
+    collisions): water in the corner of the floor and the baffle's foot is
+    squeezed to 0.11 dx by 0.3 s, one particle reaches the floor's face
+    (none: closest pair 0.50 dx).  A density correction of 0.05 holds it
+    (0.50 dx), but its 1/dt^2 source kicks the steps that are shortened to
+    land on a write time (dx = 0.005 dam break: 62 kPa spikes against
+    14 kPa).  All tutorials pass their checks with 'full'.  Use 'full' at
+    fine spacings (the dam-break benchmark names it).
     With the corrected or difference gradient there is no level part.
 
     Free surface (options, default off).  At rest the pressure is linear,
@@ -134,7 +144,7 @@ Description
         dryWalls        true;       // walls in suction are dry (re-solve)
         surfaceConsistency none;    // none | implicit | deferred
         freeSurfaceOffset 0;        // p = 0 this share of dx beyond
-        levelTerm       full;       // none | diagonal (symmetric gradient)
+        levelTerm       none;       // diagonal | full (symmetric gradient)
     }
     \endverbatim
 

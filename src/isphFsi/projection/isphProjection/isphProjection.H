@@ -27,9 +27,9 @@ Description
     down the rows (hydrostatic tank dx = 0.01 m: max |U| 0.18 sqrt(gH) by
     0.5 s; corrected: 0.009); with the corrected form the dry dam break
     (L/40) shoots particles out (max |U| 15 m/s, symmetric 2.6 m/s).
-    With the symmetric form the pressure equation carries the divergence
-    of the form's level part (pressurePoisson, levelTerm full, default):
-    without it the pressure level feeds back into the next step's velocity
+    With the symmetric form the pressure equation can carry the divergence
+    of the form's level part (pressurePoisson, levelTerm full; default
+    none, see there why): without it the pressure level feeds back into the next step's velocity
     divergence and flips from step to step at fine spacings (4 m x 3 m dam
     break at dx = 0.005 m: 22 %; 0.3 % with it).
     'difference' (experimental) is the difference form sum_b m_b (p_b -
