@@ -1,6 +1,6 @@
 """Pressure of the dam break at the back-wall sensor (tests/cases/damBreakPressure/run).
 
-    check.py CASE DX
+    check.py CASE
 
 Over 0.2 s <= t <= 0.3 s: the sensor's period-2 amplitude
 mean_k |p_k - (p_k-1 + p_k+1)/2| must be under 2 % of its mean p; at the
@@ -28,7 +28,7 @@ sys.path.insert(0, os.path.join(os.environ['ISPH_PROJECT_DIR'], 'bin', 'tools'))
 from sphcloud import Cloud, read_probe, times  # noqa: E402
 
 RHO, G = 1000.0, 9.81
-case, dx = sys.argv[1], float(sys.argv[2])
+case = sys.argv[1]
 probe = os.path.join(case, 'postProcessing', 'sensor', '0', 'sensor.dat')
 t, p = read_probe(probe, 10)
 _, ys = read_probe(probe, 2)

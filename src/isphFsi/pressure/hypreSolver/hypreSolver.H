@@ -48,7 +48,7 @@ Description
 
     The default pressure solver (ppeSolver::New), with method BiCGSTAB:
     the matrix with the symmetric gradient's level term (pressurePoisson,
-    levelTerm full) is unsymmetric, and on the 2D dam break
+    levelTerm full, the default) is unsymmetric, and on the 2D dam break
     BiCGSTAB was the cheapest method per step from 24k particles on
     (4.7-8.7 iterations per step at 7k-337k; README, Performance).
 

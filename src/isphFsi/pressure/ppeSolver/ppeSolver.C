@@ -32,8 +32,8 @@ Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
     // takes 5-9 iterations per step at 7k-337k particles where CG takes
     // 156-1842, and from 24k on the least CPU time per step of all
     // (README, Performance); it solves the unsymmetric matrix of
-    // levelTerm full.  CG, BiCGSTAB and relaxedJacobi stay
-    // selectable
+    // levelTerm full (the default).  CG, BiCGSTAB and relaxedJacobi
+    // stay selectable
     const word solverType(dict.getOrDefault<word>("solver", "hypre"));
 
     Info<< "Selecting pressure solver " << solverType << endl;

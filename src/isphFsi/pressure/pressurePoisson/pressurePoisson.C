@@ -49,8 +49,13 @@ Foam::pressurePoisson::pressurePoisson
     surfaceOffset_(dict.getOrDefault<scalar>("freeSurfaceOffset", 0)),
     level_
     (
-        levelNames.getOrDefault("levelTerm", dict, levelType::none)
+        levelNames.getOrDefault
+        (
+            "levelTerm", dict,
+            symmetricGradient ? levelType::full : levelType::none
+        )
     ),
+    levelWeight_(dict.getOrDefault<scalar>("levelWeight", 0.5)),
     assemblyTime_(0),
     solveTime_(0),
     lastSolveTime_(0),
@@ -76,9 +81,15 @@ Foam::pressurePoisson::pressurePoisson
         FatalIOErrorInFunction(dict)
             << "levelTerm full makes the matrix unsymmetric: use a solver for"
             << " unsymmetric matrices (BiCGSTAB, or hypre with method"
-            << " BiCGSTAB or GMRES), or levelTerm diagonal or none (see"
-            << " pressurePoisson.H for what they cost)"
+            << " BiCGSTAB or GMRES, the default), or levelTerm diagonal or"
+            << " none (see pressurePoisson.H for what they cost)"
             << exit(FatalIOError);
+    }
+    if (levelWeight_ <= 0 || levelWeight_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "levelWeight must be in (0, 1] (the share of the level part"
+            << " the rows carry), not " << levelWeight_ << exit(FatalIOError);
     }
     if (surfaceOffset_ < 0 || surfaceOffset_ > 1)
     {
@@ -92,7 +103,9 @@ Foam::pressurePoisson::pressurePoisson
         << ", densityCorrection " << alpha_
         << ", surfaceConsistency " << consistencyNames[consistency_]
         << ", freeSurfaceOffset " << surfaceOffset_
-        << ", levelTerm " << levelNames[level_] << endl;
+        << ", levelTerm " << levelNames[level_];
+    if (level_ != levelType::none) Info<< " (weight " << levelWeight_ << ")";
+    Info<< endl;
 }
 
 const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
@@ -256,13 +269,10 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             const label r = row_[i];
             if (r < 0) continue;
             const scalar r0 = rho0[mat[i]];
-            // Row scaled by V_a rho_f, rho_f the density of the fluid that
-            // the correction moves: m_a for the water, V_a times the
-            // water's density for a boundary row (a solid of rho 7800 had
-            // its source 7.8 times too strong against its operator, and
-            // came out in suction under still water)
-            const scalar scale =
-                boundary_[i] ? m[i]/rho[i]*rhoPushed_[i] : m[i];
+            // Row scale (rowScale): with m_a a solid of rho 7800 had its
+            // source 7.8 times too strong against its operator, and came
+            // out in suction under still water
+            const scalar scale = rowScale(m, rho, i);
             b_[r] += scale*(rhoStar_[i] - r0)/(r0*dt*dt);
             x_[r] = pass ? pGuess_[i] : p[i];
             // A compressible material (a solid with bulk modulus K): the
@@ -480,7 +490,11 @@ void Foam::pressurePoisson::addLevelTerm
 
     // h_a = 2/rho_a sum_b V_b grad W_ab over the pairs the gradient uses
     // (dry walls are air): the symmetric gradient is the difference form
-    // plus p_a h_a
+    // plus p_a h_a.  The rows carry theta h_a; the rest is deferred to the
+    // next step with gain -(1 - theta) r/(1 + theta r), r the level part's
+    // share of the operator (theta = 1/2: in (-1, 0) for r > 0).  theta < 1
+    // keeps the rows' operator 1 + theta r away from zero where r is near
+    // -1 (water squeezed into a corner)
     levelH_.setSize(n);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -494,7 +508,7 @@ void Foam::pressurePoisson::addLevelTerm
             if (dry(particles, j)) continue;
             g += (m[j]/rho[j])*nbrs.gradW(k);
         }
-        levelH_[i] = (2/rho[i])*g;
+        levelH_[i] = (2*levelWeight_/rho[i])*g;
     }
 
     // Row += scale_a sum_b V_b (c_a - c_b) . grad W_ab, c = p h on the
@@ -506,7 +520,7 @@ void Foam::pressurePoisson::addLevelTerm
     {
         const label r = row_[i];
         if (r < 0) continue;
-        const scalar scale = boundary_[i] ? m[i]/rho[i]*rhoPushed_[i] : m[i];
+        const scalar scale = rowScale(m, rho, i);
         scalar diag = 0, bKnown = 0;
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {

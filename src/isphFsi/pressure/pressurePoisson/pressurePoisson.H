@@ -68,8 +68,9 @@ Description
                      2D dam-break benchmark dx = 0.01 m, CG iterations per
                      step 348 -> 579 and run time 125 -> 175 s (one core).
 
-    The symmetric gradient's level term (option levelTerm, default none;
-    with pressure { gradient symmetric; } only).  The correction applies
+    The symmetric gradient's level term (options levelTerm, default full
+    with pressure { gradient symmetric; }, none otherwise, and levelWeight,
+    default 0.5).  The correction applies
         G_a p = sum_b V_b (p_a + p_b)/rho_a grad W_ab
               = sum_b V_b (p_b - p_a)/rho_a grad W_ab + p_a h_a,
         h_a = 2/rho_a sum_b V_b grad W_ab,
@@ -79,30 +80,40 @@ Description
     answers it: p^{n+1} = p_flow + (I - L^-1 D G) p^n, which flips the
     pressure from step to step wherever L^-1 D G has eigenvalues near 2.
     Measured on the 4 m x 3 m dam break (mean p of the water in the bottom
-    0.25 m x 0.25 m corner over 18 steps from 0.2 s): the flip is 0.8 % of
+    0.25 m x 0.25 m corner over 18 steps from 0.2 s) without the term
+    (levelTerm none, the scheme before 2026-12-14): the flip is 0.8 % of
     p at dx = 0.01 m, 12-22 % at 0.005 m, and at 0.0025 m it grows until the
     run diverges (t = 0.142 s); by 0.3 s at 0.005 m the water under the
-    column is at 0.5 kPa instead of about 14 kPa.  'full' adds the term's
-    divergence to the rows (eq. 30's pairs):
-        + scale_a sum_b V_b (p_a h_a - p_b h_b) . grad W_ab
+    column is at 0.5 kPa instead of about 14 kPa.  'full' adds theta times
+    the term's divergence to the rows (eq. 30's pairs):
+        + scale_a sum_b V_b (p_a h_a - p_b h_b) . grad W_ab,  h -> theta h
     (the diagonal gets h_a . sum_b V_b grad W_ab; no new entries; the
-    matrix is unsymmetric, so hypre BiCGSTAB or GMRES, or BiCGSTAB).  Then
-    the pressure solved for is the one the gradient applies: flip 0.3 %,
-    14.5 kPa under the column at 0.3 s, iterations per step unchanged
-    (13.8 against 13.6 with hypre BiCGSTAB).  'diagonal' keeps p_a h_a only
-    (symmetric): flip 0.8 %, but the dam break at L/40 runs 5 % ahead of
-    the experiments' envelope (full: 1.6 %, none: 1.9 %).
-    Why 'none' stays the default: the level part's push, left explicit,
-    also keeps particles apart where the flow squeezes them slowly; with
-    'full' the pressure answers that push too.  Measured on the baffle with
-    E raised 100 times (tests/cases/stabilityStiffBaffle, with particle
-    collisions): water in the corner of the floor and the baffle's foot is
-    squeezed to 0.11 dx by 0.3 s, one particle reaches the floor's face
-    (none: closest pair 0.50 dx).  A density correction of 0.05 holds it
-    (0.50 dx), but its 1/dt^2 source kicks the steps that are shortened to
-    land on a write time (dx = 0.005 dam break: 62 kPa spikes against
-    14 kPa).  All tutorials pass their checks with 'full'.  Use 'full' at
-    fine spacings (the dam-break benchmark names it).
+    matrix is unsymmetric, so hypre BiCGSTAB (the default) or GMRES, or
+    BiCGSTAB).  The rest, (1 - theta) p_a h_a, stays explicit as before:
+    its push keeps apart particles that the flow squeezes slowly, which
+    the pressure would otherwise answer too.  With theta = 1 the water in
+    the corner of the floor and the foot of the baffle with E raised 100
+    times (tests/cases/stabilityStiffBaffle) is squeezed to 0.11 dx by
+    0.3 s, one particle reaching the floor's face; theta = 0.5 and none:
+    0.50 dx.  The level feedback's gain per step is -(1 - theta) r/(1 +
+    theta r) against -r without the term, r the level part's share of the
+    operator.
+    Measured (dam break dx = 0.005 m; flip from the 0.2 s state; sensor
+    = tests/cases/damBreakPressure: its flip over 0.2-0.3 s and its
+    pressure at 0.3 s against the hydrostatic pressure of the water above):
+        levelTerm             flip     sensor flip   sensor/hydrostatic
+        none                  11.7 %   76.9 %        1.54
+        full, theta 0.5       1.2 %    0.8 %         0.97
+        full, theta 1         0.3 %    0.3 %         0.90
+        diagonal (theta 1)    0.8 %
+    Iterations per step unchanged (13.8 against 13.6, hypre BiCGSTAB).
+    The tutorials at their spacings pass their checks with all three
+    (dam break L/40: front RMS 0.087 theta 0.5, 0.080 theta 1, 0.086 none).
+    'diagonal' keeps p_a h_a only (symmetric, for CG), but the dam break at
+    L/40 runs 5 % ahead of the experiments' envelope (full: 1.6 %, none:
+    1.9 %).  A density correction of 0.05 with theta = 1 also keeps the
+    stiff baffle's water apart, but its 1/dt^2 source kicks the steps that
+    are shortened to land on a write time (62 kPa spikes against 14 kPa).
     With the corrected or difference gradient there is no level part.
 
     Free surface (options, default off).  At rest the pressure is linear,
@@ -144,7 +155,8 @@ Description
         dryWalls        true;       // walls in suction are dry (re-solve)
         surfaceConsistency none;    // none | implicit | deferred
         freeSurfaceOffset 0;        // p = 0 this share of dx beyond
-        levelTerm       none;       // diagonal | full (symmetric gradient)
+        levelTerm       full;       // none | diagonal (symmetric gradient)
+        levelWeight     0.5;        // theta in (0, 1]: share in the rows
     }
     \endverbatim
 
@@ -191,6 +203,8 @@ private:
     scalarField pSurface_;
     //- The symmetric gradient's level part in the operator (levelTerm)
     levelType level_;
+    //- Share theta of the level part the rows carry (levelWeight)
+    scalar levelWeight_;
     vectorField levelH_;
 
     //- Row of each particle; -1 free surface, -2 inactive
@@ -233,6 +247,15 @@ private:
             pBoundary_.size() == pOld.size() && boundary_[i]
          && particles.kind()[i] == sphParticles::SOLID
           ? pBoundary_[i] : pOld[i];
+    }
+
+    //- Row scale V_a rho_f, rho_f the density of the fluid that the
+    //  correction moves: m_a for the water, V_a times the water's density
+    //  for a boundary row
+    scalar rowScale(const scalarField& m, const scalarField& rho, const label i)
+    const
+    {
+        return boundary_[i] ? m[i]/rho[i]*rhoPushed_[i] : m[i];
     }
 
     //- Pressure of the free-surface particles (pSurface_): zero at

@@ -27,19 +27,20 @@ Description
     down the rows (hydrostatic tank dx = 0.01 m: max |U| 0.18 sqrt(gH) by
     0.5 s; corrected: 0.009); with the corrected form the dry dam break
     (L/40) shoots particles out (max |U| 15 m/s, symmetric 2.6 m/s).
-    With the symmetric form the pressure equation can carry the divergence
-    of the form's level part (pressurePoisson, levelTerm full; default
-    none, see there why): without it the pressure level feeds back into the next step's velocity
-    divergence and flips from step to step at fine spacings (4 m x 3 m dam
-    break at dx = 0.005 m: 22 %; 0.3 % with it).
+    With the symmetric form the pressure equation carries half the
+    divergence of the form's level part (pressurePoisson, levelTerm full,
+    levelWeight 0.5, the defaults; see there why half): without it the
+    pressure level feeds back into the next step's velocity divergence
+    and flips from step to step at fine spacings (4 m x 3 m dam break at
+    dx = 0.005 m: 12-22 %; 1.2 % with it).
     'difference' (experimental) is the difference form sum_b m_b (p_b -
     p_a)/(rho_a rho_b) grad_a W_ab without the correction: it equals the
     symmetric form at a free-surface particle (p_a = 0) and, unlike it,
     gives no force under a uniform pressure, so the pressure level cannot
     feed back into the velocity divergence either.  Measured on the same
     dam break (levelTerm none): the flip 22 % with the symmetric form,
-    0.9 % with this one; but the dam break at
-    L/40 shoots particles out with it (6.6 m/s at 0.13 s, a floating-point
+    0.9 % with this one; but the dam break at L/40 shoots particles out
+    with it (6.6 m/s at 0.13 s, a floating-point
     trap at 0.19 s), unless particleCollisions are on (then max |U| 3.3
     m/s, front speed 1.144), and at dx = 0.005 with collisions the
     column's pressure at 0.3 s is 27-33 kPa at the floor, twice the 14 kPa
