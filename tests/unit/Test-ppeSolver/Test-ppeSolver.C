@@ -23,7 +23,9 @@ Description
 
       - reuse: the AMG set-up is kept for reuseSetup solves of the same
         size, set up again when that is used up, when the size changes, or
-        when a far-changed matrix makes the old preconditioner fail;
+        when a far-changed matrix makes the old preconditioner fail; and
+        for one solve when asked (keepPreconditionerOnce), with the fresh
+        solve's answer;
       - multigrid: PCG + BoomerAMG takes at most 25 iterations (tolerance
         1e-6, from p = 0) on lattices from 5k to 80k unknowns, 2D and 3D
         (h = 1.3 dx), with the defaults (measured 12 in 2D, 8-9 in 3D) and
@@ -362,6 +364,76 @@ int main(int argc, char *argv[])
             perf.converged && relResidual(A4, rhs4, x4) <= 1e-8
          && hs.nSetups() == 4,
             "hypre: a new number of unknowns sets up again"
+        );
+    }
+
+    // hypre: keepPreconditionerOnce (pressurePoisson's dry-wall re-solve):
+    // A (set-up 1); then A with every tenth unknown known (p = 0: an
+    // identity row d p = 0, its column dropped) on the same set-up, which
+    // must give the fresh solve's answer; then a solve not asked to keep
+    // sets up again (2).  BoomerAMG alone cannot keep its hierarchy
+    {
+        lattice L(2, 40);
+        ppeMatrix A;
+        scalarField rhs;
+        latticeSystem(L, 2, 1.3, A, rhs);
+        ppeMatrix Ak;
+        scalarField rhsk(rhs);
+        Ak.rowStart.setSize(A.n() + 1);
+        Ak.rowStart[0] = 0;
+        for (label r = 0; r < A.n(); ++r)
+        {
+            for (label q = A.rowStart[r]; q < A.rowStart[r+1]; ++q)
+            {
+                const label c = A.col[q];
+                if (r % 10 == 0 ? c == r : c % 10 != 0)
+                {
+                    Ak.col.append(c);
+                    Ak.val.append(A.val[q]);
+                }
+            }
+            Ak.rowStart[r + 1] = Ak.col.size();
+            if (r % 10 == 0) rhsk[r] = 0;
+        }
+
+        dictionary d;
+        d.add("solver", "hypre");
+        autoPtr<ppeSolver> s(makeSolver(d, 1e-8));
+        autoPtr<ppeSolver> fresh(makeSolver(d, 1e-8));
+        const ppeSolvers::hypreSolver& hs =
+            dynamic_cast<const ppeSolvers::hypreSolver&>(s());
+        scalarField x(A.n(), 0), xk(A.n(), 0), xf(A.n(), 0);
+        s->solve(A, rhs, x);
+        s->keepPreconditionerOnce();
+        const ppeSolverPerformance perf = s->solve(Ak, rhsk, xk);
+        fresh->solve(Ak, rhsk, xf);
+        const scalar res = relResidual(Ak, rhsk, xk);
+        const scalar diff = max(mag(xk - xf))/max(mag(xf));
+        check
+        (
+            s->keepsPreconditioner() && perf.converged && res <= 1e-8
+         && diff < 1e-6 && hs.nSetups() == 1,
+            fmt("hypre keepPreconditionerOnce: a tenth of the unknowns known, "
+                "residual %.2e in %.0f iterations on the first set-up, ",
+                res, perf.nIterations)
+          + fmt("%.1e from a fresh solve, ", diff)
+          + std::to_string(hs.nSetups()) + " AMG set-up (expected 1)"
+        );
+        scalarField x2(A.n(), 0);
+        s->solve(A, rhs, x2);
+        check
+        (
+            hs.nSetups() == 2,
+            "hypre: a solve not asked to keep the set-up sets up again ("
+          + std::to_string(hs.nSetups()) + " set-ups, expected 2)"
+        );
+        dictionary da(d);
+        da.add("method", "BoomerAMG");
+        check
+        (
+            !makeSolver(da, 1e-8)->keepsPreconditioner(),
+            "hypre BoomerAMG alone does not keep its hierarchy for a changed"
+            " matrix"
         );
     }
 

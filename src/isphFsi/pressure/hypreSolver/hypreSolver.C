@@ -345,6 +345,7 @@ Foam::ppeSolvers::hypreSolver::hypreSolver(const dictionary& dict)
     kDim_(dict.getOrDefault<label>("kDim", 30)),
     reuseSetup_(dict.getOrDefault<label>("reuseSetup", 0)),
     amg_(dict.subOrEmptyDict("amg")),
+    keepOnce_(false),
     impl_(new impl)
 {
     if (kDim_ < 1 || reuseSetup_ < 0)
@@ -521,6 +522,9 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
 {
     ppeSolverPerformance perf;
     const label n = A.n();
+    // (asked for this solve only)
+    const bool keep = keepOnce_ && keepsPreconditioner();
+    keepOnce_ = false;
     if (n == 0)
     {
         perf.converged = true;
@@ -557,10 +561,11 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
     }
 
     // A new set-up unless the AMG hierarchy is reused for this solve
+    // (reuseSetup, or asked for this one solve: keep)
     bool setup =
         preconditioner_ != P_BoomerAMG
      || n != I.nSetupSize
-     || I.sinceSetup >= reuseSetup_;
+     || (I.sinceSetup >= reuseSetup_ && !keep);
 
     I.loadMatrix(A, setup);
     I.setVector(I.b, b);

@@ -34,7 +34,9 @@ Description
     new matrix).  Not used by BoomerAMG alone, whose cycles must see the
     current matrix on every level.  A reused set-up gets at most three
     times the iterations of the last fresh one (at least 20); if it does
-    not converge the solve is set up afresh and repeated.
+    not converge the solve is set up afresh and repeated.  The same holds
+    for one solve after keepPreconditionerOnce (pressurePoisson's dry-wall
+    re-solve: the unknowns of the last solve, a few rows changed).
 
     Measured on the 2D dam break (benchmarks/damBreak2D, dx = 0.01, 24k
     particles, t < 0.15 s, one core): the number of unknowns is unchanged
@@ -158,6 +160,9 @@ private:
     label reuseSetup_;
     amgControls amg_;
 
+    //- The next solve keeps the AMG set-up (keepPreconditionerOnce)
+    bool keepOnce_;
+
     //- hypre objects, kept between solves (defined in hypreSolver.C)
     struct impl;
     std::unique_ptr<impl> impl_;
@@ -187,6 +192,16 @@ public:
     //- PCG needs a symmetric matrix; GMRES and BiCGSTAB do not; BoomerAMG
     //  alone converges on the nonsymmetric M-matrices of this problem too
     virtual bool needsSymmetric() const { return method_ == M_PCG; }
+
+    //- A Krylov method with BoomerAMG: the hierarchy of the last set-up
+    //  preconditions the next matrix (its finest level's smoothing sees
+    //  the new matrix); BoomerAMG alone must see the current matrix
+    virtual bool keepsPreconditioner() const
+    {
+        return method_ != M_BoomerAMG && preconditioner_ == P_BoomerAMG;
+    }
+
+    virtual void keepPreconditionerOnce() { keepOnce_ = true; }
 
     virtual ppeSolverPerformance solve
     (

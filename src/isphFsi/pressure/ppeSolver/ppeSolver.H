@@ -131,6 +131,14 @@ public:
     //- Is the matrix required to be symmetric?
     virtual bool needsSymmetric() const = 0;
 
+    //- Would the solver gain by keeping its preconditioner for a next
+    //  matrix with the same unknowns and a few rows changed?
+    virtual bool keepsPreconditioner() const { return false; }
+
+    //- The next solve's matrix has the unknowns of the last one and
+    //  differs in a few rows: keep the preconditioner for it
+    virtual void keepPreconditionerOnce() {}
+
     //- Solve A x = b from the initial guess in x
     virtual ppeSolverPerformance solve
     (

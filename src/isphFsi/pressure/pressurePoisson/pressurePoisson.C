@@ -307,7 +307,21 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
                     << exit(FatalError);
             }
         }
-        perf_ = solver_->solve(A_, b_, x_);
+        const bool keep = dryWalls_ && solver_->keepsPreconditioner();
+        if (pass > 0 && keep)
+        {
+            solveAgain(particles);
+        }
+        else
+        {
+            if (keep)
+            {
+                row0_ = row_;
+                diag0_.setSize(nRows);
+                forAll(diag0_, r) { diag0_[r] = A_.val[A_.find(r, r)]; }
+            }
+            perf_ = solver_->solve(A_, b_, x_);
+        }
         nIter += perf_.nIterations;
         t0 = clock::now();
         const scalar tSolve = std::chrono::duration<double>(t0 - t1).count();
@@ -354,6 +368,73 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     }
 
     return perf_;
+}
+
+
+void Foam::pressurePoisson::solveAgain(const sphParticles& particles)
+{
+    const label n = particles.size();
+    const bool known = pSurface_.size() == n;
+    const label nRows = A_.n();
+    const label nRows0 = diag0_.size();
+
+    // Row of the first pass of each row now (the dry set and the free
+    // surface only grow, so every unknown now was one then; both
+    // numberings follow the particle order, so rows stay sorted)
+    labelList old(nRows);
+    for (label i = 0; i < n; ++i)
+    {
+        if (row_[i] >= 0) old[row_[i]] = row0_[i];
+    }
+
+    labelList len(nRows0, 1);
+    for (label r = 0; r < nRows; ++r)
+    {
+        len[old[r]] = A_.rowStart[r + 1] - A_.rowStart[r];
+    }
+    Ae_.rowStart.setSize(nRows0 + 1);
+    Ae_.rowStart[0] = 0;
+    for (label r = 0; r < nRows0; ++r)
+    {
+        Ae_.rowStart[r + 1] = Ae_.rowStart[r] + len[r];
+    }
+    Ae_.col.setSize(Ae_.rowStart[nRows0]);
+    Ae_.val.setSize(Ae_.rowStart[nRows0]);
+    be_.setSize(nRows0);
+    xe_.setSize(nRows0);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const label r0 = row0_[i];
+        if (r0 < 0) continue;
+        const label r = row_[i];
+        label q = Ae_.rowStart[r0];
+        if (r < 0)
+        {
+            // Known since the first pass
+            const scalar pk = known ? pSurface_[i] : 0;
+            Ae_.col[q] = r0;
+            Ae_.val[q] = diag0_[r0];
+            be_[r0] = diag0_[r0]*pk;
+            xe_[r0] = pk;
+            continue;
+        }
+        for (label k = A_.rowStart[r]; k < A_.rowStart[r + 1]; ++k, ++q)
+        {
+            Ae_.col[q] = old[A_.col[k]];
+            Ae_.val[q] = A_.val[k];
+        }
+        be_[r0] = b_[r];
+        xe_[r0] = x_[r];
+    }
+
+    solver_->keepPreconditionerOnce();
+    perf_ = solver_->solve(Ae_, be_, xe_);
+    for (label i = 0; i < n; ++i)
+    {
+        if (row_[i] >= 0) x_[row_[i]] = xe_[row0_[i]];
+    }
 }
 
 

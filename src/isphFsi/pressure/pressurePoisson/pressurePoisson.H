@@ -67,6 +67,13 @@ Description
                      dx = 0.01 m, max |U| at 0.5 s 0.0093 -> 0.0007 sqrt(gH);
                      2D dam-break benchmark dx = 0.01 m, CG iterations per
                      step 348 -> 579 and run time 125 -> 175 s (one core).
+                     A re-solve keeps the unknowns of the step's first
+                     pass, those known since as rows d p = d p_known
+                     (solveAgain), so that hypre keeps the first pass's
+                     AMG set-up (the same solution to the tolerance).
+                     Measured, dam break dx = 0.01 from t = 0.3 to 0.35 s,
+                     one core, 1.24 re-solves per step: solve 10.5 -> 6.8
+                     s, run 19.8 -> 14.9 s, max |U| equal to 1e-6 m/s.
 
     The symmetric gradient's level term (options levelTerm, default full
     with pressure { gradient symmetric; }, none otherwise, and levelWeight,
@@ -223,6 +230,12 @@ private:
     ppeMatrix A_;
     scalarField b_;
     scalarField x_;
+    //- A re-solve in the numbering of the step's first pass (solveAgain)
+    labelList row0_;
+    scalarField diag0_;
+    ppeMatrix Ae_;
+    scalarField be_;
+    scalarField xe_;
     ppeSolverPerformance perf_;
     scalar assemblyTime_;
     scalar solveTime_;
@@ -274,6 +287,13 @@ private:
         const neighbourList& nbrs,
         const scalarField& pOld
     );
+
+    //- Solve the re-assembled system of a dry-wall pass in the unknowns
+    //  of the step's first pass, the particles known since (dry walls,
+    //  new free surface) as rows d p = d p_known (d the first pass's
+    //  diagonal), so that the solver keeps the first pass's
+    //  preconditioner: the same solution, without a new AMG set-up
+    void solveAgain(const sphParticles& particles);
 
     //- Add the divergence of the symmetric gradient's level part p_a h_a
     //  to the rows (levelTerm; 'full' is unsymmetric)
