@@ -5,7 +5,7 @@ Application
 Description
     The cell-linked neighbour list against a brute-force O(N^2) search on
     random particles in 2D and 3D: the same pairs (as sets per particle),
-    the same cached W and grad W, and no self pairs.
+    the same cached W and grad W (each kernel), and no self pairs.
 
 \*---------------------------------------------------------------------------*/
 
@@ -26,10 +26,11 @@ int main(int argc, char *argv[])
     argList args(argc, argv, false, false, false);
 
     Random rnd(1234);
+    for (const word kernelType : {"cubicSpline", "wendlandC2", "quinticSpline"})
     for (label nDim = 2; nDim <= 3; ++nDim)
     {
         dictionary d;
-        d.add("type", "cubicSpline");
+        d.add("type", kernelType);
         const scalar dx = 0.01;
         autoPtr<sphKernel> k(sphKernel::New(d, nDim, 1.3*dx));
 
@@ -75,7 +76,9 @@ int main(int argc, char *argv[])
         }
         check(nBadRow == 0, std::to_string(nDim) + "D: every row holds the brute-force neighbours");
         check(nSelf == 0, std::to_string(nDim) + "D: no self pairs");
-        check(worstW == 0 && worstG == 0, std::to_string(nDim) + "D: identical W and grad W");
+        // (the list's fill evaluates a row at once, sphKernel::evaluate;
+        // the brute force pair by pair)
+        check(worstW == 0 && worstG == 0, kernelType + " " + std::to_string(nDim) + "D: identical W and grad W");
         check(fast.end(0) - fast.begin(0) > 0, std::to_string(nDim) + "D: duplicate particles are neighbours");
 
         // Rebuilding after a move gives the same result as a fresh list

@@ -38,3 +38,13 @@ Foam::scalar Foam::sphKernels::cubicSpline::dwdq(const scalar q) const
     if (q < 2) { const scalar t = 2 - q; return -0.75*t*t; }
     return 0;
 }
+
+void Foam::sphKernels::cubicSpline::evaluate
+(
+    const label n,
+    scalar* W,
+    vector* gradW
+) const
+{
+    evaluateShape(*this, n, W, gradW);
+}

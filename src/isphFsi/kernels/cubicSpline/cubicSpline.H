@@ -43,6 +43,8 @@ public:
     virtual scalar w(const scalar q) const;
 
     virtual scalar dwdq(const scalar q) const;
+
+    virtual void evaluate(const label n, scalar* W, vector* gradW) const;
 };
 
 } // End namespace sphKernels

@@ -44,3 +44,13 @@ Foam::scalar Foam::sphKernels::quinticSpline::dwdq(const scalar q) const
     if (q < 1) v -= 75*c*c*c*c;
     return v;
 }
+
+void Foam::sphKernels::quinticSpline::evaluate
+(
+    const label n,
+    scalar* W,
+    vector* gradW
+) const
+{
+    evaluateShape(*this, n, W, gradW);
+}

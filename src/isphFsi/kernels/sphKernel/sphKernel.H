@@ -14,7 +14,8 @@ Description
     with the normalisation constant sigma_d for d = 1, 2, 3 dimensions.
 
     Kernels are evaluated once per pair and step into the neighbour list,
-    so the virtual call stays out of the particle loops.
+    so the virtual call stays out of the particle loops; the list's fill
+    makes one call per particle (evaluate).
 
     Dictionary (sphProperties):
     \verbatim
@@ -62,6 +63,25 @@ protected:
 
         //- Set norm_ from the dimensionless constants sigma_1, sigma_2, sigma_3
         void setNorm(const scalar s1, const scalar s2, const scalar s3);
+
+        //- evaluate() with the shape functions of Shape called directly
+        //  (inlined where Shape's are defined), as W() and gradW() do it
+        template<class Shape>
+        static void evaluateShape
+        (
+            const Shape& k,
+            const label n,
+            scalar* W,
+            vector* gradW
+        )
+        {
+            for (label q = 0; q < n; ++q)
+            {
+                const scalar r = W[q];
+                W[q] = k.norm_*k.Shape::w(r/k.h_);
+                gradW[q] = ((k.norm_*k.Shape::dwdq(r/k.h_)/k.h_)/r)*gradW[q];
+            }
+        }
 
 
 public:
@@ -112,6 +132,11 @@ public:
 
         //- Shape function derivative dw/dq
         virtual scalar dwdq(const scalar q) const = 0;
+
+        //- W and grad W of the n pairs of one particle, in place: on entry
+        //  W[k] = |r_ab| > 0 and gradW[k] = r_ab.  One virtual call per
+        //  particle in the neighbour list's fill instead of two per pair
+        virtual void evaluate(const label n, scalar* W, vector* gradW) const = 0;
 
         label nDim() const { return nDim_; }
         scalar h() const { return h_; }

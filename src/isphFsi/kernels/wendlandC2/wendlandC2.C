@@ -40,3 +40,13 @@ Foam::scalar Foam::sphKernels::wendlandC2::dwdq(const scalar q) const
     if (nDim_ == 1) return -1.5*t*t*(1.5*q + 1) + 1.5*t*t*t;
     return -2*t*t*t*(2*q + 1) + 2*t*t*t*t;
 }
+
+void Foam::sphKernels::wendlandC2::evaluate
+(
+    const label n,
+    scalar* W,
+    vector* gradW
+) const
+{
+    evaluateShape(*this, n, W, gradW);
+}

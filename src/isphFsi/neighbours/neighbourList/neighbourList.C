@@ -56,7 +56,8 @@ void Foam::neighbourList::build(const vectorField& x, const label nDim)
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < n; ++a)
     {
-        label k = offsets_[a];
+        const label k0 = offsets_[a];
+        label k = k0;
         for (label q = candOffsets_[a]; q < candOffsets_[a + 1]; ++q)
         {
             const label b = cand_[q];
@@ -64,13 +65,13 @@ void Foam::neighbourList::build(const vectorField& x, const label nDim)
             const scalar r2 = magSqr(rab);
             if (r2 < s2)
             {
-                const scalar r = Foam::sqrt(r2);
                 nbr_[k] = b;
-                W_[k] = kernel_.W(r);
-                gradW_[k] = kernel_.gradW(rab, r);
+                W_[k] = Foam::sqrt(r2);
+                gradW_[k] = rab;
                 ++k;
             }
         }
+        kernel_.evaluate(k - k0, W_.data() + k0, gradW_.data() + k0);
     }
 }
 
