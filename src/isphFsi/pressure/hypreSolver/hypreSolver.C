@@ -560,6 +560,15 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
         I.n = n;
     }
 
+    // The tolerance of this solve (ppeSolver::solve with a tolerance)
+    switch (method_)
+    {
+        case M_PCG: HYPRE_ParCSRPCGSetTol(I.krylov, tolerance_); break;
+        case M_GMRES: HYPRE_ParCSRGMRESSetTol(I.krylov, tolerance_); break;
+        case M_BiCGSTAB: HYPRE_ParCSRBiCGSTABSetTol(I.krylov, tolerance_); break;
+        case M_BoomerAMG: HYPRE_BoomerAMGSetTol(I.amg, tolerance_); break;
+    }
+
     // A new set-up unless the AMG hierarchy is reused for this solve
     // (reuseSetup, or asked for this one solve: keep)
     bool setup =

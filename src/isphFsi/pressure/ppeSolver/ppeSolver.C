@@ -26,6 +26,22 @@ Foam::ppeSolver::ppeSolver(const dictionary& dict)
     }
 }
 
+Foam::ppeSolverPerformance Foam::ppeSolver::solveTo
+(
+    const ppeMatrix& A,
+    const scalarField& b,
+    scalarField& x,
+    const scalar tol
+)
+{
+    const scalar own = tolerance_;
+    tolerance_ = tol;
+    const ppeSolverPerformance perf = solve(A, b, x);
+    tolerance_ = own;
+    return perf;
+}
+
+
 Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
 {
     // hypre (BiCGSTAB + BoomerAMG) by default: on the 2D dam break it

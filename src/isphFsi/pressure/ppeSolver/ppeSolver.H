@@ -146,6 +146,15 @@ public:
         const scalarField& b,
         scalarField& x
     ) = 0;
+
+    //- Solve to the relative tolerance tol instead of the dictionary's
+    ppeSolverPerformance solveTo
+    (
+        const ppeMatrix& A,
+        const scalarField& b,
+        scalarField& x,
+        const scalar tol
+    );
 };
 
 } // End namespace Foam

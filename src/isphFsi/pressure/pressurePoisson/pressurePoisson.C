@@ -39,6 +39,13 @@ Foam::pressurePoisson::pressurePoisson
     clampNegative_(dict.getOrDefault<bool>("clampNegative", true)),
     alpha_(dict.getOrDefault<scalar>("densityCorrection", 0)),
     dryWalls_(dict.getOrDefault<bool>("dryWalls", true)),
+    dryTolerance_
+    (
+        dict.getOrDefault<scalar>
+        (
+            "dryWallTolerance", max(scalar(1e-3), solver_->tolerance())
+        )
+    ),
     consistency_
     (
         consistencyNames.getOrDefault
@@ -91,6 +98,14 @@ Foam::pressurePoisson::pressurePoisson
             << "levelWeight must be in (0, 1] (the share of the level part"
             << " the rows carry), not " << levelWeight_ << exit(FatalIOError);
     }
+    if (dryTolerance_ < solver_->tolerance() || dryTolerance_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "dryWallTolerance must be in [tolerance, 1), tolerance = "
+            << solver_->tolerance() << " (it is that of the solves that look"
+            << " for walls in suction), not " << dryTolerance_
+            << exit(FatalIOError);
+    }
     if (surfaceOffset_ < 0 || surfaceOffset_ > 1)
     {
         FatalIOErrorInFunction(dict)
@@ -99,7 +114,9 @@ Foam::pressurePoisson::pressurePoisson
     }
     Info<< "Pressure Poisson equation: freeSurfaceThreshold " << threshold_
         << ", clampNegative " << (clampNegative_ ? "on" : "off")
-        << ", dryWalls " << (dryWalls_ ? "on" : "off")
+        << ", dryWalls " << (dryWalls_ ? "on" : "off");
+    if (dryWalls_) Info<< " (dryWallTolerance " << dryTolerance_ << ")";
+    Info
         << ", densityCorrection " << alpha_
         << ", surfaceConsistency " << consistencyNames[consistency_]
         << ", freeSurfaceOffset " << surfaceOffset_
@@ -242,51 +259,58 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     clock::time_point t1 = t0;
     label nIter = 0;
     lastSolveTime_ = 0;
+    // The dry set is looked for with solves to dryWallTolerance; once it
+    // is settled, its system is solved on to the tolerance
+    bool loose = dryWalls_ && dryTolerance_ > solver_->tolerance();
+    bool changed = true;
     for (label pass = 0; ; ++pass)
     {
-        // Number the unknowns
-        label nRows = 0;
-        for (label i = 0; i < n; ++i)
+        if (changed)
         {
-            if (row_[i] >= 0) row_[i] = nRows++;
-        }
-
-        if (surfaceOffset_ > 0) setSurfacePressure(particles, nbrs, p);
-        assemble
-        (
-            particles, lambda, nbrs, row_, pSurface_, A_, b_, pushed_
-        );
-        if (consistency_ != consistencyType::none)
-        {
-            addSurfaceConsistency(particles, nbrs, p);
-        }
-        if (level_ != levelType::none) addLevelTerm(particles, nbrs);
-
-        x_.setSize(nRows);
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            const label r = row_[i];
-            if (r < 0) continue;
-            const scalar r0 = rho0[mat[i]];
-            // Row scale (rowScale): with m_a a solid of rho 7800 had its
-            // source 7.8 times too strong against its operator, and came
-            // out in suction under still water
-            const scalar scale = rowScale(m, rho, i);
-            b_[r] += scale*(rhoStar_[i] - r0)/(r0*dt*dt);
-            x_[r] = pass ? pGuess_[i] : p[i];
-            // A compressible material (a solid with bulk modulus K): the
-            // implicit equation of state dp/dt = -K div u adds
-            // m_a (p - p^n)/(K dt^2) to its row
-            const scalar K = boundary_[i] ? 0 : bulk[mat[i]];
-            if (K > 0)
+            // Number the unknowns
+            label nRows = 0;
+            for (label i = 0; i < n; ++i)
             {
-                const scalar c = m[i]/(K*dt*dt);
-                A_.val[A_.find(r, r)] += c;
-                b_[r] += c*p[i];
+                if (row_[i] >= 0) row_[i] = nRows++;
             }
-        }
 
+            if (surfaceOffset_ > 0) setSurfacePressure(particles, nbrs, p);
+            assemble
+            (
+                particles, lambda, nbrs, row_, pSurface_, A_, b_, pushed_
+            );
+            if (consistency_ != consistencyType::none)
+            {
+                addSurfaceConsistency(particles, nbrs, p);
+            }
+            if (level_ != levelType::none) addLevelTerm(particles, nbrs);
+
+            x_.setSize(nRows);
+            #pragma omp parallel for schedule(static)
+            for (label i = 0; i < n; ++i)
+            {
+                const label r = row_[i];
+                if (r < 0) continue;
+                const scalar r0 = rho0[mat[i]];
+                // Row scale (rowScale): with m_a a solid of rho 7800 had its
+                // source 7.8 times too strong against its operator, and came
+                // out in suction under still water
+                const scalar scale = rowScale(m, rho, i);
+                b_[r] += scale*(rhoStar_[i] - r0)/(r0*dt*dt);
+                x_[r] = pass ? pGuess_[i] : p[i];
+                // A compressible material (a solid with bulk modulus K): the
+                // implicit equation of state dp/dt = -K div u adds
+                // m_a (p - p^n)/(K dt^2) to its row
+                const scalar K = boundary_[i] ? 0 : bulk[mat[i]];
+                if (K > 0)
+                {
+                    const scalar c = m[i]/(K*dt*dt);
+                    A_.val[A_.find(r, r)] += c;
+                    b_[r] += c*p[i];
+                }
+            }
+
+        }
         t1 = clock::now();
         assemblyTime_ += std::chrono::duration<double>(t1 - t0).count();
         // The symmetric solvers (CG, hypre PCG) rely on the matrix being
@@ -307,20 +331,21 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
                     << exit(FatalError);
             }
         }
+        const scalar tol = loose ? dryTolerance_ : solver_->tolerance();
         const bool keep = dryWalls_ && solver_->keepsPreconditioner();
         if (pass > 0 && keep)
         {
-            solveAgain(particles);
+            solveAgain(particles, tol);
         }
         else
         {
             if (keep)
             {
                 row0_ = row_;
-                diag0_.setSize(nRows);
+                diag0_.setSize(A_.n());
                 forAll(diag0_, r) { diag0_[r] = A_.val[A_.find(r, r)]; }
             }
-            perf_ = solver_->solve(A_, b_, x_);
+            perf_ = solver_->solveTo(A_, b_, x_, tol);
         }
         nIter += perf_.nIterations;
         t0 = clock::now();
@@ -340,8 +365,16 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
                 ++nDry;
             }
         }
-        if (nDry == 0) break;
+        if (nDry == 0)
+        {
+            if (!loose) break;
+            // Settled: the same system on to the tolerance, from here
+            loose = false;
+            changed = false;
+            continue;
+        }
 
+        changed = true;
         ++nResolves_;
         markAirSurface();
     }
@@ -371,7 +404,11 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
 }
 
 
-void Foam::pressurePoisson::solveAgain(const sphParticles& particles)
+void Foam::pressurePoisson::solveAgain
+(
+    const sphParticles& particles,
+    const scalar tol
+)
 {
     const label n = particles.size();
     const bool known = pSurface_.size() == n;
@@ -430,7 +467,7 @@ void Foam::pressurePoisson::solveAgain(const sphParticles& particles)
     }
 
     solver_->keepPreconditionerOnce();
-    perf_ = solver_->solve(Ae_, be_, xe_);
+    perf_ = solver_->solveTo(Ae_, be_, xe_, tol);
     for (label i = 0; i < n; ++i)
     {
         if (row_[i] >= 0) x_[row_[i]] = xe_[row0_[i]];

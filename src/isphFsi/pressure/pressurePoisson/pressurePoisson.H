@@ -74,6 +74,12 @@ Description
                      Measured, dam break dx = 0.01 from t = 0.3 to 0.35 s,
                      one core, 1.24 re-solves per step: solve 10.5 -> 6.8
                      s, run 19.8 -> 14.9 s, max |U| equal to 1e-6 m/s.
+                     The solves that look for the dry walls stop at
+                     dryWallTolerance (default 1e-3, at least tolerance);
+                     once no new wall dries, the last system is solved on
+                     to the tolerance.  Same window: iterations per step
+                     12.4 -> 8.0, max |U| within 1.8e-6 m/s (1e-2: 7.1
+                     iterations, 2.8e-4 m/s, more re-solves).
 
     The symmetric gradient's level term (options levelTerm, default full
     with pressure { gradient symmetric; }, none otherwise, and levelWeight,
@@ -160,6 +166,7 @@ Description
         clampNegative   true;       // p = max(p, 0) on fluid and walls
         densityCorrection 0;        // share of kernel-sum compression
         dryWalls        true;       // walls in suction are dry (re-solve)
+        dryWallTolerance 1e-3;      // of the solves that look for them
         surfaceConsistency none;    // none | implicit | deferred
         freeSurfaceOffset 0;        // p = 0 this share of dx beyond
         levelTerm       full;       // none | diagonal (symmetric gradient)
@@ -205,6 +212,8 @@ private:
     bool clampNegative_;
     scalar alpha_;
     bool dryWalls_;
+    //- Tolerance of the solves that look for the dry walls
+    scalar dryTolerance_;
     consistencyType consistency_;
     scalar surfaceOffset_;
     scalarField pSurface_;
@@ -293,7 +302,7 @@ private:
     //  new free surface) as rows d p = d p_known (d the first pass's
     //  diagonal), so that the solver keeps the first pass's
     //  preconditioner: the same solution, without a new AMG set-up
-    void solveAgain(const sphParticles& particles);
+    void solveAgain(const sphParticles& particles, const scalar tol);
 
     //- Add the divergence of the symmetric gradient's level part p_a h_a
     //  to the rows (levelTerm; 'full' is unsymmetric)
