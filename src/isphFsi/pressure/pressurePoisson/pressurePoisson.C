@@ -3,6 +3,7 @@
 #include "sphKernel.H"
 #include "kernelCorrection.H"
 #include <chrono>
+#include <vector>
 
 const Foam::Enum<Foam::pressurePoisson::consistencyType>
 Foam::pressurePoisson::consistencyNames
@@ -277,7 +278,8 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
             if (surfaceOffset_ > 0) setSurfacePressure(particles, nbrs, p);
             assemble
             (
-                particles, lambda, nbrs, row_, pSurface_, A_, b_, pushed_
+                particles, lambda, nbrs, row_, pSurface_, A_, b_, pushed_,
+                &slot_
             );
             if (consistency_ != consistencyType::none)
             {
@@ -649,7 +651,7 @@ void Foam::pressurePoisson::addLevelTerm
             if (pushed_[i]) diag += Vj*(levelH_[i] & gW);
             if (!pushed_[j] || !full) continue;
             const scalar w = scale*Vj*(levelH_[j] & gW);
-            if (row_[j] >= 0) A_.val[A_.find(r, row_[j])] -= w;
+            if (row_[j] >= 0) A_.val[slot_[k]] -= w;
             else if (known) bKnown += w*pSurface_[j];
         }
         A_.val[A_.find(r, r)] += scale*diag;
@@ -667,7 +669,8 @@ void Foam::pressurePoisson::assemble
     const scalarField& pKnown,
     ppeMatrix& A,
     scalarField& b,
-    const boolList& pushedList
+    const boolList& pushedList,
+    labelList* slot
 )
 {
     const label n = particles.size();
@@ -712,13 +715,23 @@ void Foam::pressurePoisson::assemble
     A.val.setSize(A.rowStart[nRows]);
     b.setSize(nRows);
 
-    // Fill, then sort each row by column
-    #pragma omp parallel for schedule(static)
+    // Fill, then sort each row by column (with the pair each entry came
+    // from, for slot)
+    if (slot)
+    {
+        slot->setSize(nbrs.nPairs());
+        *slot = -1;
+    }
+    #pragma omp parallel
+    {
+    std::vector<label> from;
+    #pragma omp for schedule(static)
     for (label r = 0; r < nRows; ++r)
     {
         const label i = particleOf[r];
         const label start = A.rowStart[r];
         label k0 = start + 1;
+        from.resize(A.rowStart[r + 1] - start);
         scalar diag = 0, bKnown = 0;
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
@@ -742,6 +755,7 @@ void Foam::pressurePoisson::assemble
             {
                 A.col[k0] = row[j];
                 A.val[k0] = -F;
+                from[k0 - start] = k;
                 ++k0;
             }
             else if (known)
@@ -754,20 +768,32 @@ void Foam::pressurePoisson::assemble
         b[r] = bKnown;
 
         // Insertion sort of the row by column (rows are short)
+        from[0] = -1;
         for (label a = start + 1; a < A.rowStart[r + 1]; ++a)
         {
             const label c = A.col[a];
             const scalar v = A.val[a];
+            const label f = from[a - start];
             label q = a - 1;
             while (q >= start && A.col[q] > c)
             {
                 A.col[q + 1] = A.col[q];
                 A.val[q + 1] = A.val[q];
+                from[q + 1 - start] = from[q - start];
                 --q;
             }
             A.col[q + 1] = c;
             A.val[q + 1] = v;
+            from[q + 1 - start] = f;
         }
+        if (slot)
+        {
+            for (label q = start; q < A.rowStart[r + 1]; ++q)
+            {
+                if (from[q - start] >= 0) (*slot)[from[q - start]] = q;
+            }
+        }
+    }
     }
 }
 

@@ -237,6 +237,8 @@ private:
     boolList wasDry_;
     scalarField rhoStar_;
     ppeMatrix A_;
+    //- Entry in A_ of each neighbour pair (-1: none)
+    labelList slot_;
     scalarField b_;
     scalarField x_;
     //- A re-solve in the numbering of the step's first pass (solveAgain)
@@ -358,7 +360,8 @@ public:
     //  row[i] >= 0: unknown number; -1: known value pKnown[i] (moved to b;
     //  zero if pKnown is empty); -2: left out of its neighbours' rows.
     //  pushed: the particles the correction moves (default: those that
-    //  move at all), which set n_ab
+    //  move at all), which set n_ab.  slot (if given): the entry of each
+    //  pair of the neighbour list in A, -1 if none
     static void assemble
     (
         const sphParticles& particles,
@@ -368,7 +371,8 @@ public:
         const scalarField& pKnown,
         ppeMatrix& A,
         scalarField& b,
-        const boolList& pushed = boolList::null()
+        const boolList& pushed = boolList::null(),
+        labelList* slot = nullptr
     );
 
     //- Is particle i a wall found dry (in suction, so at the air's p = 0)
