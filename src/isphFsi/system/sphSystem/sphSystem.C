@@ -476,6 +476,12 @@ void Foam::sphSystem::report() const
         << (pr.nSteps ? scalar(pr.nIterations)/pr.nSteps : 0)
         << ", dry-wall re-solves per step "
         << (pr.nSteps ? scalar(projection_->ppe().nResolves())/pr.nSteps : 0)
+        << ", neighbour candidate searches per step "
+        << (
+               pr.nSteps
+             ? scalar(projection_->neighbours().nCandidateBuilds())/pr.nSteps
+             : 0
+           )
         << nl
         << "    particle-steps per second per core "
         << (total > 0 ? scalar(n)*pr.nSteps/total/nThreads : 0) << nl
