@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Small helpers for the unit tests: CHECK prints a line per assertion and
-    counts failures; the programs return the number of failures (0 = pass).
+    Small helpers for the unit tests: check prints a line per assertion and
+    counts failures; finish exits with status 1 if any failed (0 = pass).
 
 \*---------------------------------------------------------------------------*/
 
@@ -9,6 +9,7 @@ Description
 #define testTools_H
 
 #include "IOstreams.H"
+#include <cstdlib>
 
 namespace Foam
 {
@@ -24,11 +25,15 @@ namespace testTools
         Info<< (ok ? "    ok     " : "    FAILED ") << what.c_str() << nl;
     }
 
+    //- Report, and exit non-zero if a check failed.  It exits here: a
+    //  value returned from main is lost, because argList's destructor
+    //  ends the process through UPstream::exit(0)
     inline int finish(const char* name)
     {
         Info<< name << ": " << nChecked - nFailed << " of " << nChecked
             << " checks passed" << endl;
-        return nFailed ? 1 : 0;
+        if (nFailed) std::exit(1);
+        return 0;
     }
 
     inline std::string fmt(const char* f, double a, double b = 0, double c = 0)
