@@ -25,30 +25,6 @@ int main(int argc, char *argv[])
     argList::noParallel();
     argList args(argc, argv, false, false, false);
 
-    // Rows against the brute force: rows whose neighbour set differs, self
-    // pairs, largest W and grad W differences
-    struct diff { label badRows = 0, self = 0; scalar W = 0, gradW = 0; };
-    auto compare = [](const neighbourList& fast, const neighbourList& brute)
-    {
-        diff d;
-        for (label a = 0; a < fast.size(); ++a)
-        {
-            std::map<label, label> bk;
-            for (label q = brute.begin(a); q < brute.end(a); ++q) bk[brute.nbr(q)] = q;
-            if (label(bk.size()) != fast.end(a) - fast.begin(a)) ++d.badRows;
-            for (label q = fast.begin(a); q < fast.end(a); ++q)
-            {
-                const label b = fast.nbr(q);
-                if (b == a) ++d.self;
-                auto it = bk.find(b);
-                if (it == bk.end()) { ++d.badRows; continue; }
-                d.W = max(d.W, mag(fast.W(q) - brute.W(it->second)));
-                d.gradW = max(d.gradW, mag(fast.gradW(q) - brute.gradW(it->second)));
-            }
-        }
-        return d;
-    };
-
     Random rnd(1234);
     for (const word kernelType : {"cubicSpline", "wendlandC2", "quinticSpline"})
     for (label nDim = 2; nDim <= 3; ++nDim)
@@ -81,53 +57,35 @@ int main(int argc, char *argv[])
             + "D: same number of pairs (" + std::to_string(fast.nPairs())
             + " vs " + std::to_string(brute.nPairs()) + ")");
 
-        const diff d0 = compare(fast, brute);
-        check(d0.badRows == 0, std::to_string(nDim) + "D: every row holds the brute-force neighbours");
-        check(d0.self == 0, std::to_string(nDim) + "D: no self pairs");
+        label nBadRow = 0, nSelf = 0;
+        scalar worstW = 0, worstG = 0;
+        for (label a = 0; a < n; ++a)
+        {
+            std::map<label, label> bk;
+            for (label q = brute.begin(a); q < brute.end(a); ++q) bk[brute.nbr(q)] = q;
+            if (label(bk.size()) != fast.end(a) - fast.begin(a)) ++nBadRow;
+            for (label q = fast.begin(a); q < fast.end(a); ++q)
+            {
+                const label b = fast.nbr(q);
+                if (b == a) ++nSelf;
+                auto it = bk.find(b);
+                if (it == bk.end()) { ++nBadRow; continue; }
+                worstW = max(worstW, mag(fast.W(q) - brute.W(it->second)));
+                worstG = max(worstG, mag(fast.gradW(q) - brute.gradW(it->second)));
+            }
+        }
+        check(nBadRow == 0, std::to_string(nDim) + "D: every row holds the brute-force neighbours");
+        check(nSelf == 0, std::to_string(nDim) + "D: no self pairs");
         // (the list's fill evaluates a row at once, sphKernel::evaluate;
         // the brute force pair by pair)
-        check(d0.W == 0 && d0.gradW == 0, kernelType + " " + std::to_string(nDim) + "D: identical W and grad W");
+        check(worstW == 0 && worstG == 0, kernelType + " " + std::to_string(nDim) + "D: identical W and grad W");
         check(fast.end(0) - fast.begin(0) > 0, std::to_string(nDim) + "D: duplicate particles are neighbours");
 
         // Rebuilding after a move gives the same result as a fresh list
-        // (more than half the skin of every kernel: a new cell search)
-        x += vector(0.5*dx, -0.3*dx, 0);
+        x += vector(0.3*dx, -0.2*dx, 0);
         fast.build(x, nDim);
         brute.buildBruteForce(x);
         check(fast.nPairs() == brute.nPairs(), std::to_string(nDim) + "D: rebuild after a move");
-
-        // Through the skin's modes.  The move above made a new search of a
-        // skinned list that had served one build, so 19 bare searches are
-        // left: builds 0-18 search without the skin, 19 with it, 20-24
-        // (small moves) use its candidates, 25 and 26 (large moves) search
-        // again, the second after a list that served one build, so 27-29
-        // are bare again: 25 searches in 30 builds
-        label bad = 0, searches0 = fast.nCandidateBuilds();
-        for (label step = 0; step < 30; ++step)
-        {
-            const scalar amp = (step == 25 || step == 26) ? 1.0*dx : 0.02*dx;
-            forAll(x, i)
-            {
-                x[i] += amp*vector
-                (
-                    rnd.sample01<scalar>() - 0.5, rnd.sample01<scalar>() - 0.5,
-                    nDim == 3 ? rnd.sample01<scalar>() - 0.5 : 0
-                );
-            }
-            fast.build(x, nDim);
-            brute.buildBruteForce(x);
-            const diff ds = compare(fast, brute);
-            bad += ds.badRows + ds.self + (ds.W > 0) + (ds.gradW > 0);
-        }
-        const label searches = fast.nCandidateBuilds() - searches0;
-        check
-        (
-            bad == 0 && searches == 25,
-            kernelType + " " + std::to_string(nDim) + "D: 30 builds through"
-            " the skinned and the bare searches match the brute force ("
-          + std::to_string(bad) + " differences, "
-          + std::to_string(searches) + " cell searches, expected 25)"
-        );
     }
 
     return finish("Test-neighbourList");

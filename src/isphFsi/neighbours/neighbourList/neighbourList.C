@@ -6,9 +6,6 @@ Foam::neighbourList::neighbourList(const sphKernel& kernel, const scalar skin)
 :
     kernel_(kernel),
     skin_(skin),
-    candSkin_(skin),
-    served_(0),
-    bareLeft_(0),
     nCandidateBuilds_(0)
 {}
 
@@ -19,10 +16,10 @@ void Foam::neighbourList::build(const vectorField& x, const label nDim)
     const scalar s2 = s*s;
 
     // Candidates still valid while no particle moved more than half the skin
-    bool rebuild = (xCand_.size() != n || candSkin_ == 0);
+    bool rebuild = (xCand_.size() != n);
     if (!rebuild)
     {
-        const scalar lim2 = sqr(0.5*candSkin_*s);
+        const scalar lim2 = sqr(0.5*skin_*s);
         scalar d2 = 0;
         #pragma omp parallel for reduction(max:d2) schedule(static)
         for (label i = 0; i < n; ++i)
@@ -33,41 +30,23 @@ void Foam::neighbourList::build(const vectorField& x, const label nDim)
     }
     if (rebuild)
     {
-        // A skinned list that served one build only: without the skin
-        // for a while
-        if (served_ == 1 && candSkin_ > 0) bareLeft_ = 20;
-        candSkin_ = bareLeft_ > 0 ? 0 : skin_;
-        if (bareLeft_ > 0) --bareLeft_;
-        served_ = 0;
-        buildCandidates(x, nDim, (1 + candSkin_)*s);
+        buildCandidates(x, nDim, (1 + skin_)*s);
     }
-    ++served_;
 
-    if (candSkin_ == 0)
+    offsets_.setSize(n + 1);
+    offsets_[0] = 0;
+    rowCount_.setSize(n);
+    #pragma omp parallel for schedule(static)
+    for (label a = 0; a < n; ++a)
     {
-        // The candidates are the pairs (same positions, same radius)
-        offsets_ = candOffsets_;
-    }
-    else
-    {
-        offsets_.setSize(n + 1);
-        offsets_[0] = 0;
-        rowCount_.setSize(n);
-        #pragma omp parallel for schedule(static)
-        for (label a = 0; a < n; ++a)
+        label c = 0;
+        for (label q = candOffsets_[a]; q < candOffsets_[a + 1]; ++q)
         {
-            label c = 0;
-            for (label q = candOffsets_[a]; q < candOffsets_[a + 1]; ++q)
-            {
-                if (magSqr(x[a] - x[cand_[q]]) < s2) ++c;
-            }
-            rowCount_[a] = c;
+            if (magSqr(x[a] - x[cand_[q]]) < s2) ++c;
         }
-        for (label a = 0; a < n; ++a)
-        {
-            offsets_[a + 1] = offsets_[a] + rowCount_[a];
-        }
+        rowCount_[a] = c;
     }
+    for (label a = 0; a < n; ++a) { offsets_[a + 1] = offsets_[a] + rowCount_[a]; }
 
     const label nPair = offsets_[n];
     nbr_.setSize(nPair);

@@ -15,12 +15,7 @@ Description
     (1 + skin) kappa h and is rebuilt only when some particle has moved
     more than skin kappa h / 2 since; each build in between only filters
     the candidates (about 30 per particle in 2D instead of the 60 of the
-    cell search).  skin = 0 searches the cells every time.  Where the
-    fastest particles cross half the skin in one step, the skin only costs
-    (the dam break at dx = 0.01: a new search at 0.8 of the steps): when a
-    skinned list served one build only, the next 20 searches are made
-    without the skin (the pairs straight from the cells), then the skin is
-    tried again.
+    cell search).  skin = 0 searches the cells every time.
 
 SourceFiles
     neighbourList.C
@@ -58,11 +53,6 @@ class neighbourList
 
         //- Candidate pairs within (1 + skin) kappa h
         scalar skin_;
-        //- The skin of the current candidates (0: they are the pairs at
-        //  xCand_), the builds they served, searches left without a skin
-        scalar candSkin_;
-        label served_;
-        label bareLeft_;
         labelList candOffsets_;
         DynamicList<label> cand_;
         vectorField xCand_;
