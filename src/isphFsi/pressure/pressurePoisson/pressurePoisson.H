@@ -124,7 +124,8 @@ Description
     (dam break L/40: front RMS 0.087 theta 0.5, 0.080 theta 1, 0.086 none).
     'diagonal' keeps p_a h_a only (symmetric, for CG), but the dam break at
     L/40 runs 5 % ahead of the experiments' envelope (full: 1.6 %, none:
-    1.9 %).  A density correction of 0.05 with theta = 1 also keeps the
+    1.9 %); levelWeight scales it too (the measurements above of
+    'diagonal' are with theta = 1).  A density correction of 0.05 with theta = 1 also keeps the
     stiff baffle's water apart, but its 1/dt^2 source kicks the steps that
     are shortened to land on a write time (62 kPa spikes against 14 kPa).
     With the corrected or difference gradient there is no level part.
@@ -171,6 +172,7 @@ Description
         freeSurfaceOffset 0;        // p = 0 this share of dx beyond
         levelTerm       full;       // none | diagonal (symmetric gradient)
         levelWeight     0.5;        // theta in (0, 1]: share in the rows
+                                    // (full and diagonal)
     }
     \endverbatim
 
