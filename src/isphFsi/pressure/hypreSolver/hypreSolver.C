@@ -560,7 +560,7 @@ Foam::ppeSolverPerformance Foam::ppeSolvers::hypreSolver::solve
         I.n = n;
     }
 
-    // The tolerance of this solve (ppeSolver::solve with a tolerance)
+    // The tolerance of this solve (ppeSolver::solveTo may change it)
     switch (method_)
     {
         case M_PCG: HYPRE_ParCSRPCGSetTol(I.krylov, tolerance_); break;

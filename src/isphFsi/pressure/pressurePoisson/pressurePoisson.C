@@ -311,7 +311,6 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
                     b_[r] += c*p[i];
                 }
             }
-
         }
         t1 = clock::now();
         assemblyTime_ += std::chrono::duration<double>(t1 - t0).count();
