@@ -223,14 +223,26 @@ int main(int argc, char *argv[])
 
         for (const word grad : {"corrected", "secondOrder"})
         for (const word clamp : {"zero", "mirror"})
+        for (const word conf : {"current", "reference"})
         {
             sphParticles P(2, dx);
             makePlate(P);
+            // Deformed (x != x0), so that the two configurations differ
+            forAll(P.x(), q)
+            {
+                if (!P.moves(q)) continue;
+                const point& X = P.x0()[q];
+                P.x()[q] += 0.3*dx*vector
+                (
+                    std::sin(31*X.x() + 7*X.y()), std::cos(17*X.x() - 13*X.y()), 0
+                );
+            }
             neighbourList nbrs(*k);
             nbrs.build(P.x(), 2);
             dictionary ed;
             ed.add("gradient", grad);
             ed.add("clamp", clamp);
+            ed.add("configuration", conf);
             ed.add("hourglassControl", 0.0);
             solid eff("solidStress", ed, materials);
 
@@ -266,6 +278,7 @@ int main(int argc, char *argv[])
                 }
             }
             check(mag(P1 + P2) < 1e-10*scale, "gradient " + grad + ", clamp " + clamp
+              + ", configuration " + conf
               + fmt(": stress power %.10g W/m against strain power %.10g W/m", P1, -P2));
         }
 
@@ -346,6 +359,70 @@ int main(int argc, char *argv[])
             check(ghosts ? worst < 1e-9 : worst > 0.05, "clamp " + clamp
               + fmt(": strain rate of a linear field beside the clamp face, "
                     "relative error %.3g", worst) + (ghosts ? " (exact)" : " (not exact)"));
+        }
+    }
+
+    // configuration reference: the pairs of x0 survive any stretch.  A
+    // plate stretched three times along x (x = F X, F = diag(3, 1): its
+    // columns 3 dx apart, beyond the support 2.6 dx) with u = A x: the
+    // strain rate is exact with the pairs of X; with those of x the
+    // columns no longer see each other (a torn solid)
+    {
+        const label nx = 16, ny = 10;
+        const scalar dx = 0.01, rho0 = 1000, E = 2e6, nu = 0.3;
+        dictionary kd;
+        kd.add("type", "cubicSpline");
+        autoPtr<sphKernel> k(sphKernel::New(kd, 2, 1.3*dx));
+        dictionary mDict, plate;
+        plate.add("type", "hypoelasticSolid");
+        plate.add("rho", rho0);
+        plate.add("E", E);
+        plate.add("nu", nu);
+        plate.add("artificialStress", false);
+        mDict.add("plate", plate);
+        sphMaterialList materials(mDict);
+        const scalar Gs = E/(2*(1 + nu)), K = E/(3*(1 - 2*nu));
+        const tensor A(0.3, 0.1, 0, -0.2, 0.05, 0, 0, 0, 0);
+        for (const word conf : {"current", "reference"})
+        {
+            sphParticles P(2, dx);
+            P.setSize(nx*ny);
+            label c = 0;
+            for (label j = 0; j < ny; ++j)
+            for (label i = 0; i < nx; ++i, ++c)
+            {
+                P.x0()[c] = point((i + 0.5)*dx, (j + 0.5)*dx, 0);
+                P.x()[c] = point(3*P.x0()[c].x(), P.x0()[c].y(), 0);
+                P.U()[c] = A & P.x()[c];
+                P.m()[c] = rho0*dx*dx;
+                P.rho()[c] = rho0;
+                P.material()[c] = 0;
+                P.kind()[c] = sphParticles::SOLID;
+                P.fixed()[c] = false;
+            }
+            neighbourList nbrs(*k);
+            nbrs.build(P.x(), 2);
+            dictionary ed;
+            ed.add("configuration", conf);
+            ed.add("gradient", "corrected");
+            solid eff("solidStress", ed, materials);
+            P.S() = symmTensor::zero;
+            P.p() = 0;
+            eff.updateState(P, nbrs, 1.0);
+            const symmTensor ex(symm(A));
+            scalar worst = 0;
+            forAll(P.x(), q)
+            {
+                const point& X = P.x0()[q];
+                if (X.x() < 3*dx || X.x() > (nx - 3)*dx || X.y() < 3*dx || X.y() > (ny - 3)*dx) continue;
+                const symmTensor eps(P.S()[q]/(2*Gs) - P.p()[q]/(3*K)*symmTensor::I);
+                worst = max(worst, mag(eps - ex)/mag(ex));
+            }
+            const bool ref = conf == "reference";
+            // (a NaN from a singular moment matrix counts as not exact)
+            check(ref ? worst < 1e-9 : !(worst < 0.05), "configuration " + conf
+              + fmt(": strain rate of a linear field on a plate stretched 3 times, "
+                    "relative error %.3g", worst) + (ref ? " (exact)" : " (not exact)"));
         }
     }
 

@@ -21,6 +21,13 @@ Foam::sphEffects::solidStress::clampNames
     { clampType::mirror, "mirror" },
 });
 
+const Foam::Enum<Foam::sphEffects::solidStress::configurationType>
+Foam::sphEffects::solidStress::configurationNames
+({
+    { configurationType::current, "current" },
+    { configurationType::reference, "reference" },
+});
+
 const Foam::Enum<Foam::sphEffects::solidStress::gradientType>
 Foam::sphEffects::solidStress::gradientNames
 ({
@@ -50,6 +57,13 @@ Foam::sphEffects::solidStress::solidStress
     hourglass_(dict.getOrDefault<scalar>("hourglassControl", 0.1)),
     c_(materials.size(), 0.0),
     clamp_(clampNames.getOrDefault("clamp", dict, clampType::mirror)),
+    configuration_
+    (
+        configurationNames.getOrDefault
+        (
+            "configuration", dict, configurationType::current
+        )
+    ),
     nCorrections_(dict.getOrDefault<label>("hessianCorrections", 2))
 {
     if (hourglass_ < 0)
@@ -149,18 +163,43 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
     {
         os  << " (" << nCorrections_ << " Hessian corrections)";
     }
-    os  << ", clamp " << clampNames[clamp_] << ", hourglass control ";
+    os  << ", clamp " << clampNames[clamp_] << ", configuration "
+        << configurationNames[configuration_];
+    if (configuration_ == configurationType::reference)
+    {
+        os  << " (the solid's pairs and kernel gradients of x0)";
+    }
+    os  << ", hourglass control ";
     if (hourglass_ > 0) os << hourglass_;
     else os << "off";
+}
+
+const Foam::neighbourList& Foam::sphEffects::solidStress::pairs
+(
+    const sphParticles& particles,
+    const neighbourList& current
+) const
+{
+    if (configuration_ == configurationType::current) return current;
+    // Particles are never added or removed in a run: the pairs of x0 are
+    // found once (for the whole cloud or the solids alone, whichever
+    // the caller holds)
+    if (!reference_.valid() || reference_->size() != particles.size())
+    {
+        reference_.reset(new neighbourList(current.kernel(), 0));
+        reference_->build(particles.x0(), particles.nDim());
+    }
+    return *reference_;
 }
 
 void Foam::sphEffects::solidStress::updateState
 (
     sphParticles& particles,
-    const neighbourList& nbrs,
+    const neighbourList& currentPairs,
     const scalar dt
 ) const
 {
+    const neighbourList& nbrs = pairs(particles, currentPairs);
     const label n = particles.size();
     const label nDim = particles.nDim();
     const vectorField& x = particles.x();
@@ -436,11 +475,12 @@ void Foam::sphEffects::solidStress::gradient
 void Foam::sphEffects::solidStress::addAcceleration
 (
     const sphParticles& particles,
-    const neighbourList& nbrs,
+    const neighbourList& currentPairs,
     const vectorField& U,
     vectorField& a
 ) const
 {
+    const neighbourList& nbrs = pairs(particles, currentPairs);
     const label n = particles.size();
     const label nDim = particles.nDim();
     const scalarField& m = particles.m();

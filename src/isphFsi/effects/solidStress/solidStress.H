@@ -61,6 +61,23 @@ Description
                 deflection, period H/6 +10.1 % -> +5.9 %;
             zero: clamped particles keep zero velocity and their own
                 stress (the face is then kinked, an O(h) root rotation);
+      - configuration of the solid's sums, option configuration:
+            current (default): pairs and kernel gradients of the current
+                positions (updated Lagrangian, the seed paper's);
+            reference: pairs and kernel gradients grad W(X_a - X_b) of
+                the initial positions X = x0, with the correction matrix
+                of the current positions (total Lagrangian, after
+                Ganzenmueller 2015 and the solids of SPHinXsys):
+                    L_a = [sum_b V_b grad W(X_ab) (x) (x_b - x_a)]^-1
+                so that grad f_a = sum_b (f_b - f_a) psi_ab is exact for
+                fields linear in the current positions (the velocity
+                gradient F' F^-1).  Pairs never change, so the solid
+                cannot tear or clump (no tensile instability).  Measured
+                (see the notes of issue 3): the b/8 elastic baffle, which
+                tears at its root at 0.22 s with current, keeps every bond
+                past its peak; the H/16 plate without artificial stress
+                swings 0.0230 m (current: 0.0286 m, its tension side
+                rearranging);
       - time-step bound dt <= factor h / c, c = sqrt((K_e + 4 G/3) / rho)
         the speed of the explicit waves, K_e = K with an explicit pressure,
         else 0 (factor 0.25 by default).
@@ -76,6 +93,8 @@ SourceFiles
 #include "sphEffect.H"
 #include "tensor.H"
 #include "Enum.H"
+#include "autoPtr.H"
+#include "neighbourList.H"
 
 namespace Foam
 {
@@ -122,6 +141,18 @@ public:
 private:
 
     clampType clamp_;
+
+public:
+
+    //- Configuration whose pairs and kernel gradients the solid uses
+    enum configurationType { current, reference };
+    static const Enum<configurationType> configurationNames;
+
+private:
+
+    configurationType configuration_;
+    //- configuration reference: the pairs of x0 (built once)
+    mutable autoPtr<neighbourList> reference_;
     //- gradient secondOrder: number of Hessian corrections
     label nCorrections_;
     //- The free particle at the mirror image of each clamped particle
@@ -153,6 +184,14 @@ private:
         return particles.kind()[i] == sphParticles::SOLID
             && (clamp_ == clampType::zero || particles.moves(i));
     }
+
+    //- The pairs the solid's sums run over: those of the caller
+    //  (current positions) or, with configuration reference, those of x0
+    const neighbourList& pairs
+    (
+        const sphParticles& particles,
+        const neighbourList& current
+    ) const;
 
     //- Find mirror_ (once, from the initial positions x0)
     void findMirrors
