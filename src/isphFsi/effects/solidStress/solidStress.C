@@ -89,6 +89,26 @@ Foam::sphEffects::solidStress::solidStress
             artificial_[i] = s->artificialStress();
             epsilon_[i] = s->epsilon();
             n_[i] = s->exponent();
+            // Artificial stress counters the tensile instability of the
+            // current pairs; the pairs of x0 have none, and its pair force
+            // (of the x0 kernel, not derived from the strain) then feeds
+            // the solid: the H/16 plate diverged at 0.066 s
+            if
+            (
+                artificial_[i]
+             && configuration_ == configurationType::reference
+            )
+            {
+                FatalIOErrorInFunction(dict)
+                    << "solidStress configuration reference: material "
+                    << materials[i].name() << " has artificialStress on,"
+                    << " which this configuration needs not and cannot"
+                    << " take (the pairs of x0 have no tensile instability;"
+                    << " with it an oscillating plate diverges): set"
+                    << " artificialStress off; in its dictionary of"
+                    << " materials, or configuration current"
+                    << exit(FatalIOError);
+            }
         }
         c_[i] = Foam::sqrt((4*G_[i]/3 + Keos_[i])/materials.rho0()[i]);
     }

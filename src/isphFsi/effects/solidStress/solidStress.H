@@ -72,12 +72,16 @@ Description
                 so that grad f_a = sum_b (f_b - f_a) psi_ab is exact for
                 fields linear in the current positions (the velocity
                 gradient F' F^-1).  Pairs never change, so the solid
-                cannot tear or clump (no tensile instability).  Measured
-                (see the notes of issue 3): the b/8 elastic baffle, which
-                tears at its root at 0.22 s with current, keeps every bond
-                past its peak; the H/16 plate without artificial stress
-                swings 0.0230 m (current: 0.0286 m, its tension side
-                rearranging);
+                cannot tear or clump (no tensile instability), and
+                artificial stress is refused (not needed; with it the
+                H/16 plate diverged at 0.066 s).  Measured (artificial
+                stress off, notes of issue 3): the b/8 elastic baffle,
+                which tears at its root at 0.22 s with current, keeps
+                every bond to 0.3 s (stretch <= 1.46), its tip within
+                3.7 mm of the references' range; the H/16 plate over
+                0.3 s: period +0.9 % from thin-plate theory, half-cycle
+                amplitude -0.1 % (current with artificial stress: +5.6 %,
+                -4.0 %);
       - time-step bound dt <= factor h / c, c = sqrt((K_e + 4 G/3) / rho)
         the speed of the explicit waves, K_e = K with an explicit pressure,
         else 0 (factor 0.25 by default).
