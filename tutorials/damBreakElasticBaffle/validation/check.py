@@ -18,8 +18,8 @@ error measure of the accuracy-cost study).
 In the short run (./Allrun -test: 4 particles across the baffle, to
 0.3 s) only the timing is asserted -- the start of the motion as above
 and the peak time inside 0.19-0.29 s -- and the amplitude is
-reported: the coarse solid is too soft (see the oscillatingPlate tutorial:
-its period is 8 % long at 4 particles across), so the peak overshoots.
+reported: at 4 across the peak overshoots (54.2 mm; 51.2 and 49.8 mm at
+6 and 8 across, see README.md).
 Writes validation/tip.dat and validation/tipDisplacement.png (gnuplot).
 """
 import math
