@@ -41,6 +41,53 @@ using namespace Foam::testTools;
 using constant::mathematical::pi;
 typedef sphEffects::solidStress solid;
 
+//- The materials dictionary of one hypoelastic solid named plate
+static dictionary plateMaterials
+(
+    const scalar rho0, const scalar E, const scalar nu, const bool artificial
+)
+{
+    dictionary mDict, plate;
+    plate.add("type", "hypoelasticSolid");
+    plate.add("rho", rho0);
+    plate.add("E", E);
+    plate.add("nu", nu);
+    if (!artificial) plate.add("artificialStress", false);
+    mDict.add("plate", plate);
+    return mDict;
+}
+
+//- An nx x ny lattice of solid particles of spacing dx at rest (x = x0),
+//  its first nc columns fixed (the clamp face at x = 0)
+static void solidLattice
+(
+    sphParticles& P, const label nx, const label ny, const scalar dx,
+    const scalar rho0, const label nc
+)
+{
+    P.setSize(nx*ny);
+    label c = 0;
+    for (label j = 0; j < ny; ++j)
+    for (label i = 0; i < nx; ++i, ++c)
+    {
+        P.x()[c] = point((i - nc + 0.5)*dx, (j + 0.5)*dx, 0);
+        P.x0()[c] = P.x()[c];
+        P.m()[c] = rho0*dx*dx;
+        P.rho()[c] = rho0;
+        P.material()[c] = 0;
+        P.kind()[c] = sphParticles::SOLID;
+        P.fixed()[c] = i < nc;
+    }
+}
+
+//- The cubic spline of h = 1.3 dx in 2D
+static autoPtr<sphKernel> cubicSpline(const scalar dx)
+{
+    dictionary kd;
+    kd.add("type", "cubicSpline");
+    return sphKernel::New(kd, 2, 1.3*dx);
+}
+
 int main(int argc, char *argv[])
 {
     argList::noBanner();
@@ -121,35 +168,15 @@ int main(int argc, char *argv[])
     // Divergence of a uniform stress on a lattice vanishes inside
     for (const bool withR : {false, true})
     {
-        dictionary mDict;
-        dictionary plate;
-        plate.add("type", "hypoelasticSolid");
-        plate.add("rho", 1000.0);
-        plate.add("E", 2e6);
-        plate.add("nu", 0.3);
-        if (!withR) plate.add("artificialStress", false);
-        mDict.add("plate", plate);
-        sphMaterialList materials(mDict);
+        sphMaterialList materials(plateMaterials(1000, 2e6, 0.3, withR));
 
         // (the second-order corrections reach about 8 dx from a surface)
         const label nl = 30;
         const scalar dx = 0.01;
         sphParticles P(2, dx);
-        P.setSize(nl*nl);
-        label c = 0;
-        for (label j = 0; j < nl; ++j)
-        for (label i = 0; i < nl; ++i, ++c)
-        {
-            P.x()[c] = point((i + 0.5)*dx, (j + 0.5)*dx, 0);
-            P.m()[c] = 1000*dx*dx;
-            P.rho()[c] = 1000;
-            P.material()[c] = 0;
-            P.kind()[c] = sphParticles::SOLID;
-            P.S()[c] = symmTensor(2e4, 5e3, 0, 1e4, 0, -3e4);   // tension
-        }
-        dictionary kd;
-        kd.add("type", "cubicSpline");
-        autoPtr<sphKernel> k(sphKernel::New(kd, 2, 1.3*dx));
+        solidLattice(P, nl, nl, dx, 1000, 0);
+        P.S() = symmTensor(2e4, 5e3, 0, 1e4, 0, -3e4);   // tension
+        autoPtr<sphKernel> k(cubicSpline(dx));
         neighbourList nbrs(*k);
         nbrs.build(P.x(), 2);
         solid eff("solidStress", dictionary(), materials);
@@ -175,33 +202,12 @@ int main(int argc, char *argv[])
         const label nx = 24, ny = 8, nc = 6;
         const scalar dx = 0.01, rho0 = 1000, E = 2e6, nu = 0.3;
         const scalar Gs = E/(2*(1 + nu)), K = E/(3*(1 - 2*nu));
-        dictionary kd;
-        kd.add("type", "cubicSpline");
-        autoPtr<sphKernel> k(sphKernel::New(kd, 2, 1.3*dx));
-        dictionary mDict, plate;
-        plate.add("type", "hypoelasticSolid");
-        plate.add("rho", rho0);
-        plate.add("E", E);
-        plate.add("nu", nu);
-        plate.add("artificialStress", false);
-        mDict.add("plate", plate);
-        sphMaterialList materials(mDict);
+        autoPtr<sphKernel> k(cubicSpline(dx));
+        sphMaterialList materials(plateMaterials(rho0, E, nu, false));
 
         auto makePlate = [&](sphParticles& P)
         {
-            P.setSize(nx*ny);
-            label c = 0;
-            for (label j = 0; j < ny; ++j)
-            for (label i = 0; i < nx; ++i, ++c)
-            {
-                P.x()[c] = point((i - nc + 0.5)*dx, (j + 0.5)*dx, 0);
-                P.x0()[c] = P.x()[c];
-                P.m()[c] = rho0*dx*dx;
-                P.rho()[c] = rho0;
-                P.material()[c] = 0;
-                P.kind()[c] = sphParticles::SOLID;
-                P.fixed()[c] = i < nc;
-            }
+            solidLattice(P, nx, ny, dx, rho0, nc);
         };
         // Strain rate of u from one state update from S = 0, p = 0 with dt
         // = 1: S = 2 G dev(epsDot), p = -K tr(epsDot)
@@ -370,35 +376,18 @@ int main(int argc, char *argv[])
     {
         const label nx = 16, ny = 10;
         const scalar dx = 0.01, rho0 = 1000, E = 2e6, nu = 0.3;
-        dictionary kd;
-        kd.add("type", "cubicSpline");
-        autoPtr<sphKernel> k(sphKernel::New(kd, 2, 1.3*dx));
-        dictionary mDict, plate;
-        plate.add("type", "hypoelasticSolid");
-        plate.add("rho", rho0);
-        plate.add("E", E);
-        plate.add("nu", nu);
-        plate.add("artificialStress", false);
-        mDict.add("plate", plate);
-        sphMaterialList materials(mDict);
+        autoPtr<sphKernel> k(cubicSpline(dx));
+        sphMaterialList materials(plateMaterials(rho0, E, nu, false));
         const scalar Gs = E/(2*(1 + nu)), K = E/(3*(1 - 2*nu));
         const tensor A(0.3, 0.1, 0, -0.2, 0.05, 0, 0, 0, 0);
         for (const word conf : {"current", "reference"})
         {
             sphParticles P(2, dx);
-            P.setSize(nx*ny);
-            label c = 0;
-            for (label j = 0; j < ny; ++j)
-            for (label i = 0; i < nx; ++i, ++c)
+            solidLattice(P, nx, ny, dx, rho0, 0);
+            forAll(P.x(), q)
             {
-                P.x0()[c] = point((i + 0.5)*dx, (j + 0.5)*dx, 0);
-                P.x()[c] = point(3*P.x0()[c].x(), P.x0()[c].y(), 0);
-                P.U()[c] = A & P.x()[c];
-                P.m()[c] = rho0*dx*dx;
-                P.rho()[c] = rho0;
-                P.material()[c] = 0;
-                P.kind()[c] = sphParticles::SOLID;
-                P.fixed()[c] = false;
+                P.x()[q] = point(3*P.x0()[q].x(), P.x0()[q].y(), 0);
+                P.U()[q] = A & P.x()[q];
             }
             neighbourList nbrs(*k);
             nbrs.build(P.x(), 2);
