@@ -415,5 +415,48 @@ int main(int argc, char *argv[])
         }
     }
 
+    // Hourglass control dissipates however far the solid has turned: a
+    // zigzag velocity on a lattice rotated by 120 degrees (x = Q X) with
+    // the reference pairs, no stress: the control's power is negative
+    {
+        const label nx = 12, ny = 12;
+        const scalar dx = 0.01, rho0 = 1000, E = 2e6, nu = 0.3;
+        autoPtr<sphKernel> k(cubicSpline(dx));
+        sphMaterialList materials(plateMaterials(rho0, E, nu, false));
+        const scalar th = 2*pi/3;
+        const tensor Q
+        (
+            std::cos(th), -std::sin(th), 0, std::sin(th), std::cos(th), 0, 0, 0, 1
+        );
+        sphParticles P(2, dx);
+        solidLattice(P, nx, ny, dx, rho0, 0);
+        forAll(P.x(), q)
+        {
+            P.x()[q] = Q & P.x0()[q];
+            const label i = q % nx, j = q/nx;
+            P.U()[q] = ((i + j) % 2 ? 1.0 : -1.0)*vector(0, 0.01, 0);
+        }
+        neighbourList nbrs(*k);
+        nbrs.build(P.x(), 2);
+        dictionary ed;
+        ed.add("configuration", "reference");
+        ed.add("hourglassControl", 0.1);
+        solid eff("solidStress", ed, materials);
+        P.S() = symmTensor::zero;
+        P.p() = 0;
+        eff.updateState(P, nbrs, 0.0);
+        vectorField a(P.size(), Zero);
+        eff.addAcceleration(P, nbrs, P.U(), a);
+        scalar power = 0, scale = 0;
+        forAll(a, q)
+        {
+            power += P.m()[q]*(a[q] & P.U()[q]);
+            scale += P.m()[q]*mag(a[q])*mag(P.U()[q]);
+        }
+        check(power < -0.5*scale, fmt("hourglass control on a lattice turned by "
+            "120 degrees (reference pairs): power %.3g W/m (of %.3g), dissipative",
+            power, scale));
+    }
+
     return finish("Test-hypoelasticSolid");
 }

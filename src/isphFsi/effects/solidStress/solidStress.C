@@ -511,6 +511,8 @@ void Foam::sphEffects::solidStress::addAcceleration
     const symmTensorField& S = particles.S();
     const scalar Wdx = nbrs.kernel().W(particles.dx());
     const vectorField& x = particles.x();
+    const vectorField& x0 = particles.x0();
+    const bool reference = configuration_ == configurationType::reference;
     const scalar h = nbrs.kernel().h();
     const scalar eta2 = sqr(0.1*h);
 
@@ -691,7 +693,12 @@ void Foam::sphEffects::solidStress::addAcceleration
                 (
                     Ug[j] - Ug[i] - (0.5*(gradU_[i] + gradU_[j]) & rji)
                 );
-                ai += (2*nuHg*m[j]/rho[j]*(rji & gW)/(magSqr(rji) + eta2))*e;
+                // The weight with the separation the kernel gradient was
+                // taken at: r.grad W(R) of the reference pairs goes as the
+                // cosine of the pair's rotation, and would turn the
+                // damping into a drive past a quarter turn
+                const vector rw(reference ? x0[j] - x0[i] : rji);
+                ai += (2*nuHg*m[j]/rho[j]*(rw & gW)/(magSqr(rw) + eta2))*e;
             }
         }
         if (particles.moves(i)) a[i] += ai;
