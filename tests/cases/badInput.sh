@@ -3,16 +3,19 @@
 # FOAM FATAL error whose text matches every given pattern.
 #
 #   expectRefusal <sed-expression on constant/sphProperties> <pattern>...
+#
+# The case is the hydrostatic tank at spacing 0.02 unless the script sets
+# caseTutorial, caseSpacing and caseEndTime first (a case with a solid).
 
 . "${ISPH_PROJECT_DIR:?}"/bin/tools/RunFunctions
 
 makeCase()
 {
     rm -rf case
-    cp -r "$ISPH_PROJECT_DIR/tutorials/hydrostaticTank" case
+    cp -r "$ISPH_PROJECT_DIR/tutorials/${caseTutorial:-hydrostaticTank}" case
     ( cd case && ./Allclean >/dev/null 2>&1
-      echo "endTime 0.004;" > system/testSettings
-      echo "particleSpacing 0.02;" > constant/testSettings
+      echo "endTime ${caseEndTime:-0.004};" > system/testSettings
+      echo "particleSpacing ${caseSpacing:-0.02};" > constant/testSettings
       blockMesh > log.blockMesh 2>&1 ) || return 1
 }
 

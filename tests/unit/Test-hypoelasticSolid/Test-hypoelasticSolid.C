@@ -57,6 +57,19 @@ static dictionary plateMaterials
     return mDict;
 }
 
+//- The solid's state from zero stress after one update of dt, with the
+//  pairs of the particles' present positions
+static void updateFromRest
+(
+    sphParticles& P, neighbourList& nbrs, const solid& eff, const scalar dt
+)
+{
+    nbrs.build(P.x(), 2);
+    P.S() = symmTensor::zero;
+    P.p() = 0;
+    eff.updateState(P, nbrs, dt);
+}
+
 //- An nx x ny lattice of solid particles of spacing dx at rest (x = x0),
 //  its first nc columns fixed (the clamp face at x = 0)
 static void solidLattice
@@ -390,14 +403,11 @@ int main(int argc, char *argv[])
                 P.U()[q] = A & P.x()[q];
             }
             neighbourList nbrs(*k);
-            nbrs.build(P.x(), 2);
             dictionary ed;
             ed.add("configuration", conf);
             ed.add("gradient", "corrected");
             solid eff("solidStress", ed, materials);
-            P.S() = symmTensor::zero;
-            P.p() = 0;
-            eff.updateState(P, nbrs, 1.0);
+            updateFromRest(P, nbrs, eff, 1.0);
             const symmTensor ex(symm(A));
             scalar worst = 0;
             forAll(P.x(), q)
@@ -437,14 +447,11 @@ int main(int argc, char *argv[])
             P.U()[q] = ((i + j) % 2 ? 1.0 : -1.0)*vector(0, 0.01, 0);
         }
         neighbourList nbrs(*k);
-        nbrs.build(P.x(), 2);
         dictionary ed;
         ed.add("configuration", "reference");
         ed.add("hourglassControl", 0.1);
         solid eff("solidStress", ed, materials);
-        P.S() = symmTensor::zero;
-        P.p() = 0;
-        eff.updateState(P, nbrs, 0.0);
+        updateFromRest(P, nbrs, eff, 0.0);
         vectorField a(P.size(), Zero);
         eff.addAcceleration(P, nbrs, P.U(), a);
         scalar power = 0, scale = 0;
