@@ -16,7 +16,13 @@
     times as far apart (fracture).
   - with --box: no fluid or solid particle centre outside the box (the
     inner faces of the walls, open sides given large bounds): nothing
-    escapes or sits inside a wall;
+    escapes or sits inside a wall.  Each face given is moved to the face
+    that the wall particles behind it represent, half a spacing inside
+    their innermost row (first time; a face with no wall particles within
+    2 dx behind it stays): where a tank's size is not a multiple of the
+    spacing, the solver's wall is where its particles are (the elastic
+    baffle's 0.584 m tank at dx 0.003: first wall row at 0.5865, face at
+    0.585);
   - with --energy g: the mechanical energy E = sum m (|U|^2/2 - g.x)
     (+ the elastic energy sum V (S:S/(4G) + p^2/(2K)) of the solids with
     --solid E nu, plane strain) of the moving particles never grows: at
@@ -83,6 +89,26 @@ threeD = len(set(round(p[2], 9) for p in first.x)) > 1
 fixed0 = first.fixed if first.has('fixed') else [0] * n0
 moving = [i for i in range(n0) if first.kind[i] != 2 and not fixed0[i]]
 V0 = dx ** (3 if threeD else 2)   # lattice volume of a particle
+
+
+def wallFaces(b):
+    """The box b with each face moved to the face of the wall particles
+    within 2 dx behind it (their innermost row -/+ dx/2)."""
+    walls = [first.x[i] for i in range(n0) if first.kind[i] == 2]
+    out = list(b)
+    for k, (axis, sign) in enumerate(((0, -1), (1, -1), (0, 1), (1, 1))):
+        other = 1 - axis
+        lo, hi = b[other], b[other + 2]
+        rows = [p[axis] for p in walls if lo <= p[other] <= hi
+                and 0 <= sign * (p[axis] - b[k]) <= 2 * dx]
+        if rows:
+            inner = min(rows) if sign > 0 else max(rows)
+            out[k] = inner - sign * dx / 2
+    return out
+
+
+if box:
+    box = wallFaces(box)
 mass = [first.rho[i] * V0 for i in range(n0)]
 if solidEnu:
     Es, nu = solidEnu
@@ -154,7 +180,7 @@ for t in ts:
     ok = ok and not bad
 extra = ''
 if box:
-    extra += ', inside the box'
+    extra += ', inside the box (%.4g %.4g %.4g %.4g, the walls\' faces)' % tuple(box)
 if g is not None:
     extra += ', energy growth <= %.3f (largest %.4f)' % (maxGrowth, worstGrowth)
 print('stability (no NaN, count %d kept, closest pair > %.2f dx, solids whole within %.2f dx,'

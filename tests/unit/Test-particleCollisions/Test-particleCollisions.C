@@ -151,5 +151,56 @@ int main(int argc, char *argv[])
         }
     }
 
+    // Position constraint: a floor of two wall rows (face at y = 0), water
+    // inside it in front of a wall particle, between two, and clear of it;
+    // the first two end wallDistance (0.75 dx) from every wall particle,
+    // outside the face, their velocities kept; the third is not moved.
+    // With constrainPositions false nothing moves
+    for (const bool on : {true, false})
+    {
+        const label nw = 10;
+        sphParticles P(2, dx);
+        P.setSize(2*nw + 3);
+        label c = 0;
+        for (label r = 0; r < 2; ++r)
+        for (label i = 0; i < nw; ++i, ++c)
+        {
+            particle(P, c, point((i + 0.5)*dx, -(r + 0.5)*dx, 0), vector::zero, true, 0.1);
+        }
+        const label w0 = c;
+        particle(P, c++, point(4.5*dx, -0.2*dx, 0), vector(0.1, -1, 0), false, 0.1);
+        particle(P, c++, point(6*dx, -0.1*dx, 0), vector(0, -1, 0), false, 0.1);
+        particle(P, c++, point(2*dx, 0.6*dx, 0), vector(0, -1, 0), false, 0.1);
+        const vectorField x0(P.x()), U0(P.U());
+        dictionary pd;
+        pd.add("constrainPositions", on);
+        sphEffects::particleCollisions pc("particleCollisions", pd, materials);
+        neighbourList nbrs(*k);
+        nbrs.build(P.x(), 2);
+        pc.constrainPositions(P, nbrs, P.x());
+        scalar closest = GREAT, lowest = GREAT;
+        for (label q = w0; q < w0 + 2; ++q)
+        {
+            lowest = min(lowest, P.x()[q].y());
+            for (label j = 0; j < w0; ++j) closest = min(closest, mag(P.x()[q] - P.x()[j]));
+        }
+        bool untouched = true;
+        for (label q = 0; q < P.size(); ++q)
+        {
+            untouched = untouched && P.U()[q] == U0[q] && (q < w0 + 2 || P.x()[q] == x0[q]);
+        }
+        if (on)
+        {
+            check(closest > 0.75*dx*(1 - 1e-12) && lowest >= 0,
+                fmt("water inside a wall moved out: closest to a wall particle %.4f dx,"
+                    " lowest centre %.3f dx above the face", closest/dx, lowest/dx));
+            check(untouched, "velocities and the clear particle kept");
+        }
+        else
+        {
+            check(P.x() == x0, "constrainPositions false: nothing moved");
+        }
+    }
+
     return finish("Test-particleCollisions");
 }

@@ -22,7 +22,9 @@ Foam::sphEffects::particleCollisions::particleCollisions
     distance_(dict.getOrDefault<scalar>("distance", 0.5)),
     wallDistance_(dict.getOrDefault<scalar>("wallDistance", 0.75)),
     e_(dict.getOrDefault<scalar>("restitution", 0.5)),
-    nCollisions_(0)
+    constrain_(dict.getOrDefault<bool>("constrainPositions", true)),
+    nCollisions_(0),
+    nWallCorrections_(0)
 {
     if (distance_ <= 0 || distance_ >= 1)
     {
@@ -52,6 +54,11 @@ void Foam::sphEffects::particleCollisions::describe(Ostream& os) const
         << " dx that approach collide (Kruisbrink et al. 2018), restitution "
         << e_ << "; walls and solids are rigid partners at " << wallDistance_
         << " dx";
+    if (constrain_)
+    {
+        os  << ", and water is kept " << wallDistance_
+            << " dx from wall and clamped particles";
+    }
 }
 
 void Foam::sphEffects::particleCollisions::correctVelocity
@@ -117,4 +124,44 @@ void Foam::sphEffects::particleCollisions::correctVelocity
             ++nCollisions_;
         }
     }
+}
+
+void Foam::sphEffects::particleCollisions::constrainPositions
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs,
+    vectorField& x
+) const
+{
+    if (!constrain_) return;
+    const label n = particles.size();
+    const labelList& kind = particles.kind();
+    const scalar dw = wallDistance_*particles.dx();
+    const scalar dw2 = sqr(dw);
+    label nMoved = 0;
+    // The partners do not move, so each water particle is independent; a few
+    // sweeps over its walls settle it where two walls are close (between
+    // two wall particles, in a corner)
+    #pragma omp parallel for schedule(static) reduction(+:nMoved)
+    for (label i = 0; i < n; ++i)
+    {
+        if (kind[i] != sphParticles::FLUID || !particles.moves(i)) continue;
+        for (label sweep = 0; sweep < 3; ++sweep)
+        {
+            bool moved = false;
+            for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
+            {
+                const label j = nbrs.nbr(k);
+                if (particles.moves(j)) continue;   // walls, clamped solid
+                const vector r(x[i] - x[j]);
+                const scalar r2 = magSqr(r);
+                if (r2 >= dw2 || r2 < VSMALL) continue;
+                x[i] = x[j] + (dw/Foam::sqrt(r2))*r;
+                moved = true;
+            }
+            if (!moved) break;
+            if (sweep == 0) ++nMoved;
+        }
+    }
+    nWallCorrections_ += nMoved;
 }

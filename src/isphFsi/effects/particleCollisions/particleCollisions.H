@@ -31,6 +31,27 @@ Description
     act on the velocity after the pressure correction, at the intermediate
     positions.
 
+    The collisions alone do not keep water out of a wall: the final
+    position x^n + dt (u^n + u_adv)/2 still carries the approach of u^n,
+    and in the elastic baffle's tank (b/4, to 1.5 s) a water particle sat
+    0.02 dx inside the floor's face, in the corner of the floor and the
+    baffle's clamp.  So a water particle that ends a step closer than
+    wallDistance to a wall or clamped particle is moved back to that
+    distance along the pair's line (its velocity is kept: the collision
+    has already turned it).  At 0.75 dx this keeps centres outside the
+    face both in front of a wall particle (0.25 dx) and between two
+    (0.06 dx).
+
+    \verbatim
+    particleCollisions
+    {
+        distance            0.5;    // fraction of dx, fluid pairs
+        wallDistance        0.75;   // fraction of dx, walls and solids
+        restitution         0.5;
+        constrainPositions  true;   // keep water off the walls
+    }
+    \endverbatim
+
 SourceFiles
     particleCollisions.C
 
@@ -56,10 +77,14 @@ class particleCollisions
     scalar wallDistance_;
     //- Coefficient of restitution, 0 (plastic) to 1 (elastic)
     scalar e_;
+    //- Keep water wallDistance from particles that do not move?
+    bool constrain_;
     //- Rows with a close pair (work space)
     mutable boolList close_;
     //- Collisions so far
     mutable label nCollisions_;
+    //- Positions moved out of walls so far
+    mutable label nWallCorrections_;
 
 public:
 
@@ -83,8 +108,21 @@ public:
         vectorField& U
     ) const;
 
+    //- Moves each water particle that ends the step closer than
+    //  wallDistance to a particle that does not move (wall, clamped solid)
+    //  back to that distance, along the pair's line
+    virtual void constrainPositions
+    (
+        const sphParticles& particles,
+        const neighbourList& nbrs,
+        vectorField& x
+    ) const;
+
     //- Number of collisions resolved so far
     label nCollisions() const { return nCollisions_; }
+
+    //- Number of positions moved out of walls so far
+    label nWallCorrections() const { return nWallCorrections_; }
 };
 
 } // End namespace sphEffects

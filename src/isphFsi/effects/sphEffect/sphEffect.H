@@ -158,6 +158,17 @@ public:
     //- Does this effect shift positions?
     virtual bool shifts() const { return false; }
 
+    //- At the end of the step, after shifting: move positions that break
+    //  a geometric constraint (water inside a wall) back onto it, using
+    //  the neighbours of the intermediate positions
+    virtual void constrainPositions
+    (
+        const sphParticles& particles,
+        const neighbourList& nbrs,
+        vectorField& x
+    ) const
+    {}
+
     //- Does this effect act on solids only (then solidSubcycle runs it in
     //  the solid's sub-steps, not in the fluid step)?
     virtual bool solidOnly() const { return false; }

@@ -316,6 +316,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
         effects_[e].shiftPositions(particles, nbrs_, ppe_.freeSurface(), dt, shift_);
         x += shift_;
     }
+    forAll(effects_, e) { effects_[e].constrainPositions(particles, nbrs_, x); }
     // The solids over the step, under the water's force of this step
     if (subcycling)
     {
