@@ -83,6 +83,8 @@ print('  up to %.2f s: largest distance outside the references\' range %.1f mm%s
       % (min(0.35, t[-1]), 1e3 * worst, ' at %.2f s' % worstT if worstT else '', 1e3 * TOL))
 print('  RMS difference from the references\' mean up to %.2f s: %.1f mm' % (min(0.35, t[-1]), 1e3 * rms))
 print('ERROR rms_tip_displacement_to_0.35s_m %.6g' % rms)
+print('MEASURE peak_tip_displacement_m %.6g' % peak)
+print('MEASURE peak_time_s %.4g' % tpeak)
 
 ok = min(refStart) - 0.01 <= start <= max(refStart) + 0.01 and 0.19 <= tpeak <= 0.29
 if not test:
