@@ -19,20 +19,23 @@ Foam::sphEffects::XSPH::XSPH
 )
 :
     sphEffect(name, dict, materials),
-    xi_(dict.getOrDefault<scalar>("coefficient", 0.5))
+    xi_(dict.getOrDefault<scalar>("coefficient", 0.5)),
+    xiSolid_(dict.getOrDefault<scalar>("solidCoefficient", 0))
 {
-    if (xi_ < 0 || xi_ > 1)
+    if (xi_ < 0 || xi_ > 1 || xiSolid_ < 0 || xiSolid_ > 1)
     {
         FatalIOErrorInFunction(dict)
-            << "XSPH coefficient must be in [0, 1], not " << xi_
+            << "XSPH coefficient and solidCoefficient must be in [0, 1],"
+            << " not " << xi_ << " and " << xiSolid_
             << exit(FatalIOError);
     }
 }
 
 void Foam::sphEffects::XSPH::describe(Ostream& os) const
 {
-    os  << "XSPH: velocity smoothing of fluid advection (eq. 35), xi = "
-        << xi_;
+    os  << "XSPH: velocity smoothing of the advection (eq. 35) of water, xi = "
+        << xi_ << ", and of solids over solid neighbours, xi = " << xiSolid_;
+    if (xiSolid_ == 0) os << " (off)";
 }
 
 void Foam::sphEffects::XSPH::smoothVelocity
@@ -51,14 +54,18 @@ void Foam::sphEffects::XSPH::smoothVelocity
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (kind[i] != sphParticles::FLUID || !particles.moves(i)) continue;
+        if (kind[i] == sphParticles::WALL || !particles.moves(i)) continue;
+        const scalar xi = kind[i] == sphParticles::FLUID ? xi_ : xiSolid_;
+        if (xi == 0) continue;
+        // Over neighbours of the particle's own kind: water is not dragged
+        // by the solid's velocity, nor the solid by the water's
         vector s(Zero);
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
             const label j = nbrs.nbr(k);
-            if (kind[j] != sphParticles::FLUID) continue;
+            if (kind[j] != kind[i]) continue;
             s += (2*m[j]/(rho[i] + rho[j])*nbrs.W(k))*(U[j] - U[i]);
         }
-        Uadvect[i] += xi_*s;
+        Uadvect[i] += xi*s;
     }
 }

@@ -11,6 +11,20 @@ Description
     summed over fluid neighbours, 0 <= xi <= 1 (coefficient, default 0.5).
     The velocity itself is kept; only the advection uses u~ (eq. 36).
 
+    The seed paper advects every particle so; Gray, Monaghan & Swift
+    (2001) smooth their solids' advection with 0.5.  Solids take the sum
+    over solid neighbours with their own xi_s (solidCoefficient, default
+    0: off, so that a scene with water alone or a baffle is unchanged), in
+    each of their sub-steps when they are sub-cycled.
+
+    \verbatim
+    XSPH
+    {
+        coefficient         0.5;    // water, over water neighbours
+        solidCoefficient    0;      // solids, over solid neighbours
+    }
+    \endverbatim
+
 SourceFiles
     XSPH.C
 
@@ -30,7 +44,10 @@ class XSPH
 :
     public sphEffect
 {
+    //- Coefficient for water
     scalar xi_;
+    //- Coefficient for solids
+    scalar xiSolid_;
 
 public:
 

@@ -77,9 +77,19 @@ void Foam::solidSubcycle::advance
         #pragma omp parallel for schedule(static)
         for (label s = 0; s < ns; ++s)
         {
-            if (!solids_.moves(s)) continue;
-            U[s] += dts*(acc_[s] + aWater[map_[s]]);
-            x[s] = xk_[s] + 0.5*dts*(U[s] + Uk_[s]);
+            if (solids_.moves(s)) U[s] += dts*(acc_[s] + aWater[map_[s]]);
+        }
+        // Advection velocity (eq. 35, XSPH of the solids) and position
+        // (eq. 36), as in the fluid step
+        Uadv_ = U;
+        forAll(effects_, e)
+        {
+            effects_[e].smoothVelocity(solids_, nbrs_, U, Uadv_);
+        }
+        #pragma omp parallel for schedule(static)
+        for (label s = 0; s < ns; ++s)
+        {
+            if (solids_.moves(s)) x[s] = xk_[s] + 0.5*dts*(Uadv_[s] + Uk_[s]);
         }
     }
 

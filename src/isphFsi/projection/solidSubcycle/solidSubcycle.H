@@ -53,7 +53,7 @@ class solidSubcycle
     label nCloud_;
 
     // Work fields
-    vectorField xk_, Uk_, acc_;
+    vectorField xk_, Uk_, acc_, Uadv_;
 
     label nSubSteps_;
 
