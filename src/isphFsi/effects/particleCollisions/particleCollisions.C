@@ -165,3 +165,14 @@ void Foam::sphEffects::particleCollisions::constrainPositions
     }
     nWallCorrections_ += nMoved;
 }
+
+void Foam::sphEffects::particleCollisions::report(Ostream& os) const
+{
+    os  << "    particleCollisions: " << nCollisions_ << " collisions";
+    if (constrain_)
+    {
+        os  << ", " << nWallCorrections_
+            << " positions moved back to wallDistance";
+    }
+    os  << nl;
+}

@@ -118,6 +118,9 @@ public:
         vectorField& x
     ) const;
 
+    //- Counts of collisions and of positions moved out of walls
+    virtual void report(Ostream& os) const;
+
     //- Number of collisions resolved so far
     label nCollisions() const { return nCollisions_; }
 

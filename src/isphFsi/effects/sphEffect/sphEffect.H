@@ -178,6 +178,11 @@ public:
     {
         return GREAT;
     }
+
+    //- What the effect did over the run, for the end-of-run summary (one
+    //  line, nothing if it has nothing to count)
+    virtual void report(Ostream&) const
+    {}
 };
 
 } // End namespace Foam

@@ -487,5 +487,7 @@ void Foam::sphSystem::report() const
         << (total > 0 ? scalar(n)*pr.nSteps/total/nThreads : 0) << nl
         << "    peak memory " << peakMemoryKb() << " kB ("
         << (n ? 1024.0*peakMemoryKb()/n : 0) << " bytes per particle)"
-        << nl << endl;
+        << nl;
+    forAll(effects_, e) { effects_[e].report(Info); }
+    Info<< endl;
 }
