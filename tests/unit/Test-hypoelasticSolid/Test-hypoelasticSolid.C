@@ -465,5 +465,90 @@ int main(int argc, char *argv[])
             power, scale));
     }
 
+    // bodies separate: two 8 x 8 blocks 1.7 dx apart (two bodies of the
+    // 1.5 dx lattice link, within the kernel's 2.6 dx support).  In
+    // tension nothing passes between them: the left block accelerates as
+    // if alone (joined, the right block pulls on it); in compression the
+    // facing particles are pushed apart, pair forces equal and opposite
+    {
+        sphMaterialList materials(plateMaterials(1000, 2e6, 0.3, true));
+        const scalar dx = 0.01;
+        const label nb = 8;
+        autoPtr<sphKernel> k(cubicSpline(dx));
+        auto blocks = [&](sphParticles& P, const label nBlocks, const scalar p0)
+        {
+            solidLattice(P, nb, nb*nBlocks, dx, 1000, 0);
+            forAll(P.x(), q)
+            {
+                // the lattice's rows nb.. become the right block
+                const label i = q % nb, j = q/nb;
+                const label b = j/nb;
+                P.x()[q] = point((i + 0.5 + b*(nb + 0.7))*dx, (j % nb + 0.5)*dx, 0);
+                P.x0()[q] = P.x()[q];
+            }
+            P.p() = p0;
+            P.S() = symmTensor(3e3, 0, 0, 1e3, 0, 0);
+        };
+        auto accelerations = [&](const label nBlocks, const scalar p0, const word& bodies)
+        {
+            sphParticles P(2, dx);
+            blocks(P, nBlocks, p0);
+            neighbourList nbrs(*k);
+            nbrs.build(P.x(), 2);
+            dictionary ed;
+            ed.add("bodies", bodies);
+            solid eff("solidStress", ed, materials);
+            eff.updateState(P, nbrs, 0.0);
+            vectorField a(P.size(), Zero);
+            eff.addAcceleration(P, nbrs, P.U(), a);
+            return a;
+        };
+        const label nLeft = nb*nb;
+        for (const scalar p0 : {-1e4, 1e4})
+        {
+            const vectorField alone(accelerations(1, p0, "separate"));
+            const vectorField sep(accelerations(2, p0, "separate"));
+            const vectorField joined(accelerations(2, p0, "joined"));
+            scalar dSep = 0, dJoined = 0, scale = 0, pushX = 0;
+            vector momentum(Zero), total(Zero);
+            for (label q = 0; q < nLeft; ++q)
+            {
+                dSep = max(dSep, mag(sep[q] - alone[q]));
+                dJoined = max(dJoined, mag(joined[q] - alone[q]));
+                scale = max(scale, mag(alone[q]));
+                if (q % nb == nb - 1) pushX += sep[q].x() - alone[q].x();
+            }
+            // the right block alone is the mirror image of the left one
+            for (label q = 0; q < sep.size(); ++q)
+            {
+                const label i = q % nb, j = q/nb;
+                const vector aAlone
+                (
+                    j < nb ? alone[q]
+                  : vector(-alone[(j - nb)*nb + nb - 1 - i].x(),
+                           alone[(j - nb)*nb + nb - 1 - i].y(), 0)
+                );
+                momentum += sep[q] - aAlone;
+                total += cmptMag(sep[q] - aAlone);
+            }
+            if (p0 < 0)
+            {
+                check(dSep < 1e-12*scale && dJoined > 1e-3*scale,
+                    fmt("two bodies in tension: the left block as if alone "
+                        "(change %.2g of %.3g m/s^2; joined %.3g)", dSep, scale, dJoined));
+            }
+            else
+            {
+                check(pushX < 0 && dSep > 1e-3*scale,
+                    fmt("two bodies in compression: the facing column pushed "
+                        "apart (summed change of a_x %.3g m/s^2, largest %.3g)", pushX, dSep));
+            }
+            // (in tension the changes are round-off themselves)
+            check(mag(momentum) < 1e-9*cmptSum(total) + 1e-13*scale*sep.size(),
+                fmt("two bodies, p %g: contact forces equal and opposite "
+                    "(net %.2g of %.3g)", p0, mag(momentum), cmptSum(total)));
+        }
+    }
+
     return finish("Test-hypoelasticSolid");
 }

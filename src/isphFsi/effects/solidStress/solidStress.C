@@ -1,4 +1,5 @@
 #include "solidStress.H"
+#include <map>
 #include "neighbourList.H"
 #include "sphKernel.H"
 #include "kernelCorrection.H"
@@ -26,6 +27,13 @@ Foam::sphEffects::solidStress::configurationNames
 ({
     { configurationType::current, "current" },
     { configurationType::reference, "reference" },
+});
+
+const Foam::Enum<Foam::sphEffects::solidStress::bodiesType>
+Foam::sphEffects::solidStress::bodiesNames
+({
+    { bodiesType::joined, "joined" },
+    { bodiesType::separate, "separate" },
 });
 
 const Foam::Enum<Foam::sphEffects::solidStress::gradientType>
@@ -64,7 +72,8 @@ Foam::sphEffects::solidStress::solidStress
             "configuration", dict, configurationType::current
         )
     ),
-    nCorrections_(dict.getOrDefault<label>("hessianCorrections", 2))
+    nCorrections_(dict.getOrDefault<label>("hessianCorrections", 2)),
+    bodies_(bodiesNames.getOrDefault("bodies", dict, bodiesType::joined))
 {
     if (hourglass_ < 0)
     {
@@ -189,6 +198,11 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
     {
         os  << " (the solid's pairs and kernel gradients of x0)";
     }
+    os  << ", bodies " << bodiesNames[bodies_];
+    if (bodies_ == bodiesType::separate)
+    {
+        os  << " (stress within each body, contact by pressure)";
+    }
     os  << ", hourglass control ";
     if (hourglass_ > 0) os << hourglass_;
     else os << "off";
@@ -230,6 +244,7 @@ void Foam::sphEffects::solidStress::updateState
     const vectorField& U = particles.U();
     symmTensorField& S = particles.S();
     scalarField& p = particles.p();
+    if (body_.size() != n) findBodies(particles);
     psi_.setSize(nbrs.nPairs());
     rev_.setSize(nbrs.nPairs());
     if (gradient_ == gradientType::secondOrder)
@@ -258,7 +273,7 @@ void Foam::sphEffects::solidStress::updateState
             for (label k = k0; k < k1; ++k)
             {
                 const label j = nbrs.nbr(k);
-                if (kind[j] != sphParticles::SOLID) continue;
+                if (!bonded(kind, i, j)) continue;
                 M += m[j]/rho[j]*(nbrs.gradW(k)*(x[j] - x[i]));
             }
             L = kernelCorrection(M, nDim);
@@ -266,7 +281,7 @@ void Foam::sphEffects::solidStress::updateState
         for (label k = k0; k < k1; ++k)
         {
             const label j = nbrs.nbr(k);
-            if (kind[j] != sphParticles::SOLID) continue;
+            if (!bonded(kind, i, j)) continue;
             psi_[k] = m[j]/rho[j]*(L & nbrs.gradW(k));
             if (gradient_ == gradientType::secondOrder)
             {
@@ -594,7 +609,7 @@ void Foam::sphEffects::solidStress::addAcceleration
                 for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
                 {
                     const label j = nbrs.nbr(k);
-                    if (kind[j] != sphParticles::SOLID) continue;
+                    if (!bonded(kind, i, j)) continue;
                     sumPsi += psi_[k];
                     if (rev_[k] < 0) continue;
                     const vector& psiJI = psi_[rev_[k]];
@@ -662,6 +677,18 @@ void Foam::sphEffects::solidStress::addAcceleration
             if (kind[j] != sphParticles::SOLID) continue;
             const vector& gW = nbrs.gradW(k);
             const bool eos = eosI && Keos_[mat[j]] > 0;
+            if (body_[j] != body_[i])
+            {
+                // Contact of two bodies: their pressures push, nothing
+                // pulls (no stress is shared across the contact)
+                if (eos && !ghostI)
+                {
+                    ai -= m[j]
+                       *(max(p[i], 0)/sqr(rho[i]) + max(p[j], 0)/sqr(rho[j]))
+                       *gW;
+                }
+                continue;
+            }
             const tensor Sj
             (
                 (stressed(particles, j) ? 1 : 0)
@@ -723,4 +750,80 @@ Foam::scalar Foam::sphEffects::solidStress::maxDeltaT
 {
     const scalar c = max(c_);
     return c > 0 ? factor_*h/c : GREAT;
+}
+
+void Foam::sphEffects::solidStress::findBodies
+(
+    const sphParticles& particles
+) const
+{
+    const label n = particles.size();
+    const labelList& kind = particles.kind();
+    const vectorField& x0 = particles.x0();
+    body_.setSize(n);
+    forAll(body_, i) body_[i] = kind[i] == sphParticles::SOLID ? 0 : -1;
+    if (bodies_ == bodiesType::joined) return;
+
+    // Union-find over solid pairs of x0 closer than 1.5 dx, binned in
+    // cells of that size
+    labelList root(n);
+    forAll(root, i) root[i] = i;
+    auto find = [&](label i)
+    {
+        while (root[i] != i) { root[i] = root[root[i]]; i = root[i]; }
+        return i;
+    };
+    const scalar r = 1.5*particles.dx();
+    std::map<FixedList<label, 3>, DynamicList<label>> cells;
+    auto cellOf = [&](const vector& p)
+    {
+        FixedList<label, 3> c;
+        for (direction d = 0; d < 3; ++d) c[d] = label(std::floor(p[d]/r));
+        return c;
+    };
+    forAll(x0, i)
+    {
+        if (kind[i] == sphParticles::SOLID) cells[cellOf(x0[i])].append(i);
+    }
+    for (const auto& cell : cells)
+    {
+        for (label ox = -1; ox <= 1; ++ox)
+        for (label oy = -1; oy <= 1; ++oy)
+        for (label oz = -1; oz <= 1; ++oz)
+        {
+            FixedList<label, 3> c(cell.first);
+            c[0] += ox; c[1] += oy; c[2] += oz;
+            const auto other = cells.find(c);
+            if (other == cells.end()) continue;
+            for (const label i : cell.second)
+            {
+                for (const label j : other->second)
+                {
+                    if (magSqr(x0[i] - x0[j]) < sqr(r))
+                    {
+                        root[find(i)] = find(j);
+                    }
+                }
+            }
+        }
+    }
+    std::map<label, label> id;
+    forAll(body_, i)
+    {
+        if (kind[i] != sphParticles::SOLID) continue;
+        const label k = find(i);
+        const auto it = id.find(k);
+        if (it == id.end())
+        {
+            const label b = id.size();
+            id[k] = b;
+            body_[i] = b;
+        }
+        else
+        {
+            body_[i] = it->second;
+        }
+    }
+    Info<< "solidStress: " << label(id.size())
+        << " separate bodies of solid particles" << endl;
 }

@@ -82,6 +82,19 @@ Description
                 0.3 s: period +0.9 % from thin-plate theory, half-cycle
                 amplitude -0.1 % (current with artificial stress: +5.6 %,
                 -4.0 %);
+      - bodies, option bodies:
+            joined (default): every solid pair shares stress, as one
+                continuum (the seed paper's, Gray et al.'s);
+            separate: solid particles share stress (gradient, divergence,
+                artificial stress, hourglass control) only within their
+                body, a set connected in the initial lattice (x0 closer
+                than 1.5 dx); particles of two bodies push on each other
+                by their pressures and never pull,
+                    a_a -= sum_b m_b (p_a+/rho_a^2 + p_b+/rho_b^2) grad_a W_ab
+                with p+ = max(p, 0) (contact; with artificial viscosity
+                it damps the impact).  In the colliding rings at 0.0005
+                the joined rings pull skin particles off each other as
+                they part;
       - time-step bound dt <= factor h / c, c = sqrt((K_e + 4 G/3) / rho)
         the speed of the explicit waves, K_e = K with an explicit pressure,
         else 0 (factor 0.25 by default).
@@ -159,6 +172,17 @@ private:
     mutable autoPtr<neighbourList> reference_;
     //- gradient secondOrder: number of Hessian corrections
     label nCorrections_;
+public:
+
+    //- Do separate bodies share stress?
+    enum bodiesType { joined, separate };
+    static const Enum<bodiesType> bodiesNames;
+
+private:
+
+    bodiesType bodies_;
+    //- Body of each particle (-1: not a solid), found once from x0
+    mutable labelList body_;
     //- The free particle at the mirror image of each clamped particle
     //  across its clamp face (-1: none, or not clamped)
     mutable labelList mirror_;
@@ -178,6 +202,16 @@ private:
         mutable tensorField term_, next_;
         //- zeta_a,c = sum_d eta_a,cd T_a,d of the adjoint series
         mutable List<FixedList<symmTensor, 3>> zeta_;
+
+    //- Do solid particles i and j share stress (same body)?
+    bool bonded(const labelList& kind, const label i, const label j) const
+    {
+        return kind[j] == sphParticles::SOLID && body_[j] == body_[i];
+    }
+
+    //- Find body_: connected sets of solid particles of x0 closer than
+    //  1.5 dx (all one body unless bodies separate)
+    void findBodies(const sphParticles& particles) const;
 
     //- Does solid particle i carry its own stress?  Not a clamped one
     //  with clamp mirror: its ghost's strain is its image's, counted
