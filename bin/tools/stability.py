@@ -4,6 +4,7 @@
     python3 stability.py CASE [--minPair 0.5] [--maxGap 1.5] [--maxStretch 1.5]
                               [--box X0 Y0 X1 Y1] [--energy GX GY [GZ]]
                               [--solid E NU] [--maxEnergyGrowth 0.01]
+                              [--stressNoise 1.25]
 
   - no NaN or Inf in positions, U, p;
   - the particle count of every written time equals the first one's;
@@ -33,6 +34,15 @@
     rho (first time) dx^d, d from the lattice.  A closed, unforced case
     only loses energy (viscosity, the projection's dissipation); growth is
     an instability feeding it.
+  - with --stressNoise G: no hourglass-like growth of stress noise in
+    the solids.  The noise at a time is the RMS over the solid particles
+    with a full set of lattice neighbours (first time) of
+    |sigma_a - mean of sigma_b over those neighbours|, sigma = S - p I,
+    relative to the largest RMS |sigma| so far (a zigzag (hourglass) mode
+    makes it grow; a smooth field, linear over the neighbours, has none).
+    It must never exceed G (1.25) times its largest value over the first
+    quarter of the written times (measured: the H/4 plate over 10 periods
+    +7 %; without hourglass control +47 % at 0.6 s, before it tears).
 Prints one line per time and the verdict; exits 1 on any miss.
 """
 import math
@@ -73,6 +83,7 @@ g = _floats('--energy', 3)
 if g is not None:
     g += [0.0] * (3 - len(g))
 solidEnu = _floats('--solid', 2)
+noiseGrowth = _opt('--stressNoise', 1.25) if '--stressNoise' in args else None
 
 
 ts = times(case)
@@ -109,6 +120,36 @@ def wallFaces(b):
 
 if box:
     box = wallFaces(box)
+# --stressNoise: each solid particle's lattice neighbours, and those with a
+# full set (not on a surface)
+latticeNbrs = {}
+for a, b, _ in bondList:
+    latticeNbrs.setdefault(a, []).append(b)
+    latticeNbrs.setdefault(b, []).append(a)
+fullSet = max((len(v) for v in latticeNbrs.values()), default=0)
+interior = [i for i, v in latticeNbrs.items() if len(v) == fullSet]
+
+
+def _sigma(c, i):
+    S, p = c.S[i], c.p[i]
+    return (S[0] - p, S[1], S[2], S[3] - p, S[4], S[5] - p)
+
+
+def _mag2(s):
+    return s[0] ** 2 + s[3] ** 2 + s[5] ** 2 + 2 * (s[1] ** 2 + s[2] ** 2 + s[4] ** 2)
+
+
+def stressNoise(c):
+    """RMS of the stress's deviation from its lattice neighbours' mean,
+    and RMS of the stress, over the interior solid particles."""
+    sig = {i: _sigma(c, i) for i in latticeNbrs}
+    dev = sum(_mag2([a - sum(sig[j][k] for j in latticeNbrs[i]) / len(latticeNbrs[i])
+                     for k, a in enumerate(sig[i])]) for i in interior)
+    return math.sqrt(dev / len(interior)), math.sqrt(sum(_mag2(sig[i]) for i in interior) / len(interior))
+
+
+noise = []   # (time, noise relative to the stress scale so far)
+stressScale = 0.0
 mass = [first.rho[i] * V0 for i in range(n0)]
 if solidEnu:
     Es, nu = solidEnu
@@ -176,9 +217,29 @@ for t in ts:
             if growth > maxGrowth:
                 bad = True
             eMin = min(eMin, e)
+    if noiseGrowth is not None and count and interior and c.has('S'):
+        a, r = stressNoise(c)
+        stressScale = max(stressScale, r)
+        if stressScale > 0:
+            noise.append((t, a / stressScale))
+            line += ', stress noise %.3f' % (a / stressScale)
     print(line + ('  <- MISS' if bad else ''))
     ok = ok and not bad
 extra = ''
+if noiseGrowth is not None:
+    if len(noise) < 4:
+        print('stress noise: fewer than 4 written times with a stressed solid  <- MISS')
+        ok = False
+    else:
+        early = max(v for _, v in noise[:max(1, len(noise) // 4)])
+        worst = max(noise, key=lambda tv: tv[1])
+        grown = [t for t, v in noise if v > noiseGrowth * early]
+        print('stress noise: %.3f over the first quarter, largest %.3f at t = %s (%+.0f %%)%s'
+              % (early, worst[1], worst[0], 100 * (worst[1] / early - 1),
+                 '  <- MISS from t = %s' % grown[0] if grown else ''))
+        if grown:
+            ok = False
+    extra += ', stress noise within %.2f times its first quarter\'s' % noiseGrowth
 if box:
     extra += ', inside the box (%.4g %.4g %.4g %.4g, the walls\' faces)' % tuple(box)
 if g is not None:
