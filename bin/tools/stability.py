@@ -42,7 +42,7 @@
     makes it grow; a smooth field, linear over the neighbours, has none).
     It must never exceed G (1.25) times its largest value over the first
     quarter of the written times (measured: the H/4 plate over 10 periods
-    +7 %; without hourglass control +47 % at 0.6 s, before it tears).
+    +7 %; without hourglass control +49 % at 0.6 s, before it tears).
 Prints one line per time and the verdict; exits 1 on any miss.
 """
 import math
