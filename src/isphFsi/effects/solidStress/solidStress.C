@@ -1,5 +1,4 @@
 #include "solidStress.H"
-#include <map>
 #include "neighbourList.H"
 #include "sphKernel.H"
 #include "kernelCorrection.H"
@@ -244,7 +243,7 @@ void Foam::sphEffects::solidStress::updateState
     const vectorField& U = particles.U();
     symmTensorField& S = particles.S();
     scalarField& p = particles.p();
-    if (body_.size() != n) findBodies(particles);
+    if (body_.size() != n) findBodies(particles, currentPairs);
     psi_.setSize(nbrs.nPairs());
     rev_.setSize(nbrs.nPairs());
     if (gradient_ == gradientType::secondOrder)
@@ -754,7 +753,8 @@ Foam::scalar Foam::sphEffects::solidStress::maxDeltaT
 
 void Foam::sphEffects::solidStress::findBodies
 (
-    const sphParticles& particles
+    const sphParticles& particles,
+    const neighbourList& current
 ) const
 {
     const label n = particles.size();
@@ -764,66 +764,39 @@ void Foam::sphEffects::solidStress::findBodies
     forAll(body_, i) body_[i] = kind[i] == sphParticles::SOLID ? 0 : -1;
     if (bodies_ == bodiesType::joined) return;
 
-    // Union-find over solid pairs of x0 closer than 1.5 dx, binned in
-    // cells of that size
-    labelList root(n);
-    forAll(root, i) root[i] = i;
+    // Union-find over the solid pairs of x0 closer than 1.5 dx (the pairs
+    // of x0 from the cell-linked list: the kernel's support is wider)
+    neighbourList lattice(current.kernel(), 0);
+    lattice.build(x0, particles.nDim());
+    const scalar r2 = sqr(1.5*particles.dx());
+    labelList root(identity(n));
     auto find = [&](label i)
     {
         while (root[i] != i) { root[i] = root[root[i]]; i = root[i]; }
         return i;
     };
-    const scalar r = 1.5*particles.dx();
-    std::map<FixedList<label, 3>, DynamicList<label>> cells;
-    auto cellOf = [&](const vector& p)
-    {
-        FixedList<label, 3> c;
-        for (direction d = 0; d < 3; ++d) c[d] = label(std::floor(p[d]/r));
-        return c;
-    };
     forAll(x0, i)
     {
-        if (kind[i] == sphParticles::SOLID) cells[cellOf(x0[i])].append(i);
-    }
-    for (const auto& cell : cells)
-    {
-        for (label ox = -1; ox <= 1; ++ox)
-        for (label oy = -1; oy <= 1; ++oy)
-        for (label oz = -1; oz <= 1; ++oz)
+        if (kind[i] != sphParticles::SOLID) continue;
+        for (label k = lattice.begin(i); k < lattice.end(i); ++k)
         {
-            FixedList<label, 3> c(cell.first);
-            c[0] += ox; c[1] += oy; c[2] += oz;
-            const auto other = cells.find(c);
-            if (other == cells.end()) continue;
-            for (const label i : cell.second)
+            const label j = lattice.nbr(k);
+            if (kind[j] == sphParticles::SOLID && magSqr(x0[i] - x0[j]) < r2)
             {
-                for (const label j : other->second)
-                {
-                    if (magSqr(x0[i] - x0[j]) < sqr(r))
-                    {
-                        root[find(i)] = find(j);
-                    }
-                }
+                root[find(i)] = find(j);
             }
         }
     }
-    std::map<label, label> id;
+    // Number the bodies in the order of their first particle
+    labelList id(n, -1);
+    label nBodies = 0;
     forAll(body_, i)
     {
         if (kind[i] != sphParticles::SOLID) continue;
-        const label k = find(i);
-        const auto it = id.find(k);
-        if (it == id.end())
-        {
-            const label b = id.size();
-            id[k] = b;
-            body_[i] = b;
-        }
-        else
-        {
-            body_[i] = it->second;
-        }
+        label& b = id[find(i)];
+        if (b < 0) b = nBodies++;
+        body_[i] = b;
     }
-    Info<< "solidStress: " << label(id.size())
-        << " separate bodies of solid particles" << endl;
+    Info<< "solidStress: " << nBodies << " separate bodies of solid particles"
+        << endl;
 }

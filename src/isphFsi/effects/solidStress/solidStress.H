@@ -211,7 +211,11 @@ private:
 
     //- Find body_: connected sets of solid particles of x0 closer than
     //  1.5 dx (all one body unless bodies separate)
-    void findBodies(const sphParticles& particles) const;
+    void findBodies
+    (
+        const sphParticles& particles,
+        const neighbourList& current
+    ) const;
 
     //- Does solid particle i carry its own stress?  Not a clamped one
     //  with clamp mirror: its ghost's strain is its image's, counted
