@@ -9,6 +9,7 @@ Description
 #define testTools_H
 
 #include "IOstreams.H"
+#include "dictionary.H"
 #include <cstdlib>
 
 namespace Foam
@@ -34,6 +35,24 @@ namespace testTools
             << " checks passed" << endl;
         if (nFailed) std::exit(1);
         return 0;
+    }
+
+    //- Add the tests' water (rho 1000, mu 1e-3) to a materials dictionary
+    inline void addWater(dictionary& materials)
+    {
+        dictionary water;
+        water.add("type", "newtonianFluid");
+        water.add("rho", 1000.0);
+        water.add("mu", 1e-3);
+        materials.add("water", water);
+    }
+
+    //- Add rigid walls to a materials dictionary
+    inline void addWalls(dictionary& materials)
+    {
+        dictionary walls;
+        walls.add("type", "rigidWall");
+        materials.add("walls", walls);
     }
 
     inline std::string fmt(const char* f, double a, double b = 0, double c = 0)

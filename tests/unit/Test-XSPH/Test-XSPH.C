@@ -34,20 +34,16 @@ int main(int argc, char *argv[])
     argList args(argc, argv, false, false, false);
 
     dictionary mDict;
+    addWater(mDict);
     {
-        dictionary water, rubber, walls;
-        water.add("type", "newtonianFluid");
-        water.add("rho", 1000.0);
-        water.add("mu", 1e-3);
-        mDict.add("water", water);
+        dictionary rubber;
         rubber.add("type", "hypoelasticSolid");
         rubber.add("rho", 1100.0);
         rubber.add("E", 1e6);
         rubber.add("nu", 0.3);
         mDict.add("rubber", rubber);
-        walls.add("type", "rigidWall");
-        mDict.add("walls", walls);
     }
+    addWalls(mDict);
     sphMaterialList materials(mDict);
     const scalar dx = 0.01;
     dictionary kd;

@@ -35,16 +35,8 @@ int main(int argc, char *argv[])
     argList args(argc, argv, false, false, false);
 
     dictionary mDict;
-    {
-        dictionary water;
-        water.add("type", "newtonianFluid");
-        water.add("rho", 1000.0);
-        water.add("mu", 1e-3);
-        mDict.add("water", water);
-        dictionary walls;
-        walls.add("type", "rigidWall");
-        mDict.add("walls", walls);
-    }
+    addWater(mDict);
+    addWalls(mDict);
     sphMaterialList materials(mDict);
     const scalar dx = 0.01, e = 0.5;
     dictionary kd;
