@@ -84,6 +84,7 @@ SourceFiles
 #define sphBoundaries_movingWall_H
 
 #include "sphBoundary.H"
+#include "dictionaryKeys.H"
 #include "Function1.H"
 
 namespace Foam
@@ -143,6 +144,15 @@ public:
         virtual void checkSelection(const sphParticles& particles) const;
 
         virtual void describe(Ostream& os) const;
+
+        virtual wordList keys() const
+        {
+            return joinKeys
+            (
+                sphBoundary::keys(),
+                {"motion", "motionCoeffs", "derivativeStep", "CFL"}
+            );
+        }
 
         virtual void beginStep(sphParticles& particles, const scalar t) const
         {

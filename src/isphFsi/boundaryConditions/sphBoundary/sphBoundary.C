@@ -14,6 +14,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphBoundary.H"
+#include "dictionaryKeys.H"
 #include "sphShape.H"
 #include "PtrList.H"
 
@@ -97,7 +98,12 @@ Foam::autoPtr<Foam::sphBoundary> Foam::sphBoundary::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<sphBoundary>(cstrIter()(name, dict, geometryDict, materials));
+    autoPtr<sphBoundary> bc(cstrIter()(name, dict, geometryDict, materials));
+    checkKeys
+    (
+        dict, bc->keys(), "boundary condition " + name + " (a " + bcType + ")"
+    );
+    return bc;
 }
 
 Foam::string Foam::sphBoundary::target() const

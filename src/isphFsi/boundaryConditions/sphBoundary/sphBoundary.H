@@ -184,6 +184,12 @@ public:
         //- What the condition does, for the start-up log (one line)
         virtual void describe(Ostream& os) const = 0;
 
+        //- The keys of its dictionary (the type adds its own)
+        virtual wordList keys() const
+        {
+            return wordList({"type", "shape", "material"});
+        }
+
 
         // Hooks (see Description for when each is called)
 

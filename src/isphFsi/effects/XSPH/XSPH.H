@@ -73,6 +73,7 @@ SourceFiles
 #define sphEffects_XSPH_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -102,6 +103,11 @@ public:
     virtual ~XSPH() = default;
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphEffect::keys(), {"coefficient", "solidCoefficient"});
+    }
 
     virtual void smoothVelocity
     (

@@ -67,6 +67,7 @@ SourceFiles
 #define sphEffects_artificialViscosity_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -97,6 +98,11 @@ public:
     virtual bool solidOnly() const { return true; }
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphEffect::keys(), {"alpha", "beta"});
+    }
 
     virtual void addAcceleration
     (

@@ -55,6 +55,7 @@ SourceFiles
 #define sphEffects_gravity_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -82,6 +83,11 @@ public:
     virtual ~gravity() = default;
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphEffect::keys(), {"g", "deltaTFactor"});
+    }
 
     virtual void addBodyAcceleration
     (

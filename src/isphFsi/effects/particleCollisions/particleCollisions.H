@@ -84,6 +84,7 @@ SourceFiles
 #define sphEffects_particleCollisions_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -123,6 +124,11 @@ public:
     virtual ~particleCollisions() = default;
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphEffect::keys(), {"distance", "wallDistance", "restitution", "constrainPositions"});
+    }
 
     virtual void correctVelocity
     (

@@ -71,6 +71,7 @@ SourceFiles
 #define sphEffects_particleShifting_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -98,6 +99,11 @@ public:
     virtual ~particleShifting() = default;
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphEffect::keys(), {"coefficient", "maxShift"});
+    }
 
     virtual bool shifts() const { return true; }
 

@@ -130,6 +130,7 @@ SourceFiles
 #define sphEffects_solidStress_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 #include "tensor.H"
 #include "Enum.H"
 #include "autoPtr.H"
@@ -232,6 +233,18 @@ public:
     virtual bool solidOnly() const { return true; }
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys
+        (
+            sphEffect::keys(),
+            {
+                "gradient", "hessianCorrections", "hourglassControl",
+                "clamp", "configuration", "bodies", "deltaTFactor"
+            }
+        );
+    }
 
     virtual void updateState
     (

@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -54,5 +55,7 @@ Foam::autoPtr<Foam::sphEffect> Foam::sphEffect::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<sphEffect>(cstrIter()(name, dict, materials));
+    autoPtr<sphEffect> effect(cstrIter()(name, dict, materials));
+    checkKeys(dict, effect->keys(), "effect " + name + " (a " + effectType + ")");
+    return effect;
 }

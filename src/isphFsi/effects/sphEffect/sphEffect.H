@@ -107,6 +107,12 @@ public:
     //- What the effect does and why it is on, for the start-up log
     virtual void describe(Ostream& os) const = 0;
 
+    //- The keys of its dictionary (the type adds its own)
+    virtual wordList keys() const
+    {
+        return wordList({"type"});
+    }
+
     //- At the start of a step, with the neighbours of x^n: update the
     //  particles' own state (the solid's deviatoric stress)
     virtual void updateState

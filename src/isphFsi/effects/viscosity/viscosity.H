@@ -64,6 +64,7 @@ SourceFiles
 #define sphEffects_viscosity_H
 
 #include "sphEffect.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -91,6 +92,11 @@ public:
     virtual ~viscosity() = default;
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphEffect::keys(), {"deltaTFactor"});
+    }
 
     virtual void addAcceleration
     (

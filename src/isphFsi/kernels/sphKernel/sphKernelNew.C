@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphKernel.H"
+#include "dictionaryKeys.H"
 
 Foam::autoPtr<Foam::sphKernel> Foam::sphKernel::New
 (
@@ -38,5 +39,7 @@ Foam::autoPtr<Foam::sphKernel> Foam::sphKernel::New
         ) << exit(FatalIOError);
     }
 
+    // hByDx is read by the scene, which sizes h with it
+    checkKeys(dict, {"type", "hByDx"}, "the kernel");
     return autoPtr<sphKernel>(cstrIter()(dict, nDim, h));
 }

@@ -60,6 +60,7 @@ SourceFiles
 #define ppeSolvers_BiCGSTAB_H
 
 #include "ppeSolver.H"
+#include "dictionaryKeys.H"
 #include "Enum.H"
 #include <memory>
 
@@ -95,6 +96,11 @@ public:
     virtual ~BiCGSTAB();
 
     virtual bool needsSymmetric() const { return false; }
+
+    virtual wordList keys() const
+    {
+        return joinKeys(ppeSolver::keys(), {"preconditioner", "dropTolerance", "fillFactor"});
+    }
 
     virtual ppeSolverPerformance solve
     (

@@ -59,6 +59,7 @@ SourceFiles
 #define ppeSolvers_CG_H
 
 #include "ppeSolver.H"
+#include "dictionaryKeys.H"
 #include "Enum.H"
 #include <memory>
 
@@ -94,6 +95,11 @@ public:
     virtual ~CG();
 
     virtual bool needsSymmetric() const { return true; }
+
+    virtual wordList keys() const
+    {
+        return joinKeys(ppeSolver::keys(), {"preconditioner"});
+    }
 
     virtual ppeSolverPerformance solve
     (

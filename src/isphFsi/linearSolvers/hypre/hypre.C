@@ -332,6 +332,16 @@ Foam::ppeSolvers::hypre::amgControls::amgControls(const dictionary& d)
     maxLevels(d.getOrDefault<label>("maxLevels", 25)),
     printLevel(d.getOrDefault<label>("printLevel", 0))
 {
+    checkKeys
+    (
+        d,
+        {
+            "coarsening", "relaxation", "interpolation", "strongThreshold",
+            "cycles", "cycleType", "aggressiveLevels", "maxElements",
+            "maxLevels", "printLevel"
+        },
+        "hypre's amg settings"
+    );
     if (strongThreshold <= 0 || strongThreshold >= 1)
     {
         FatalIOErrorInFunction(d)

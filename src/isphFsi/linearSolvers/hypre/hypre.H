@@ -118,6 +118,7 @@ SourceFiles
 #define ppeSolvers_hypre_H
 
 #include "ppeSolver.H"
+#include "dictionaryKeys.H"
 #include "Enum.H"
 #include <memory>
 
@@ -232,6 +233,15 @@ public:
     //- PCG needs a symmetric matrix; GMRES and BiCGSTAB do not; BoomerAMG
     //  alone converges on the nonsymmetric M-matrices of this problem too
     virtual bool needsSymmetric() const { return method_ == M_PCG; }
+
+    virtual wordList keys() const
+    {
+        return joinKeys
+        (
+            ppeSolver::keys(),
+            {"method", "preconditioner", "kDim", "reuseSetup", "amg"}
+        );
+    }
 
     //- A Krylov method with BoomerAMG: the hierarchy of the last set-up
     //  preconditions the next matrix (its finest level's smoothing sees

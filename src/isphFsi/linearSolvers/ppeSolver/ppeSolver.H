@@ -161,6 +161,13 @@ public:
     //- Is the matrix required to be symmetric?
     virtual bool needsSymmetric() const = 0;
 
+    //- The keys it reads from the pressure dictionary (the type adds its
+    //  own)
+    virtual wordList keys() const
+    {
+        return wordList({"solver", "tolerance", "maxIter"});
+    }
+
     //- Would the solver gain by keeping its preconditioner for a next
     //  matrix with the same unknowns and a few rows changed?
     virtual bool keepsPreconditioner() const { return false; }

@@ -58,6 +58,7 @@ SourceFiles
 #define ppeSolvers_relaxedJacobi_H
 
 #include "ppeSolver.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -81,6 +82,11 @@ public:
     virtual ~relaxedJacobi() = default;
 
     virtual bool needsSymmetric() const { return false; }
+
+    virtual wordList keys() const
+    {
+        return joinKeys(ppeSolver::keys(), {"omega", "checkInterval"});
+    }
 
     virtual ppeSolverPerformance solve
     (

@@ -124,6 +124,7 @@ SourceFiles
 #define pressurePoisson_H
 
 #include "ppeSolver.H"
+#include "dictionaryKeys.H"
 #include "sphParticles.H"
 #include "sphMaterialList.H"
 #include "ppeRows.H"
@@ -293,6 +294,21 @@ public:
     void operator=(const pressurePoisson&) = delete;
 
     const ppeSolver& solver() const { return solver_(); }
+
+    //- The keys it, its solver and its terms read from the pressure
+    //  dictionary
+    wordList keys() const
+    {
+        return joinKeys
+        (
+            solver_->keys(),
+            {
+                "freeSurfaceThreshold", "clampNegative", "densityCorrection",
+                "dryWalls", "dryWallTolerance", "freeSurfaceOffset",
+                "surfaceConsistency", "levelTerm", "levelWeight"
+            }
+        );
+    }
 
     //- Classify, assemble and solve; p is updated for every particle
     const ppeSolverPerformance& solve

@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "isphProjection.H"
+#include "dictionaryKeys.H"
 #include "sphKernel.H"
 #include <chrono>
 
@@ -60,6 +61,19 @@ Foam::isphProjection::isphProjection
     ),
     dtSolid_(GREAT)
 {
+    // The pressure dictionary is read by the equation, its solver and
+    // terms, and the gradient
+    checkKeys
+    (
+        sphDict.subDict("pressure"), joinKeys(ppe_.keys(), {"gradient"}),
+        "the pressure equation (solver " + ppe_.solver().type() + ")"
+    );
+    checkKeys
+    (
+        sphDict.subDict("timeControl"),
+        {"CFL", "maxDeltaT", "maxSolidSubSteps", "solidSubcycling"},
+        "the time control"
+    );
     if
     (
         materials.explicitPressure().found(true)

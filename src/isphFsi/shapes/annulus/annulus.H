@@ -54,6 +54,7 @@ SourceFiles
 #define sphShapes_annulus_H
 
 #include "sphShape.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -81,6 +82,11 @@ public:
     );
 
     virtual ~annulus() = default;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphShape::keys(), {"centre", "innerRadius", "outerRadius"});
+    }
 
     virtual boundBox bounds() const;
 

@@ -46,6 +46,7 @@ SourceFiles
 #define sphShapes_box_H
 
 #include "sphShape.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -73,6 +74,11 @@ public:
     );
 
     virtual ~box() = default;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphShape::keys(), {"min", "max"});
+    }
 
     virtual boundBox bounds() const;
 

@@ -48,6 +48,7 @@ SourceFiles
 #define sphShapes_polygon_H
 
 #include "sphShape.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -76,6 +77,11 @@ public:
     );
 
     virtual ~polygon() = default;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphShape::keys(), {"points"});
+    }
 
     virtual boundBox bounds() const;
 

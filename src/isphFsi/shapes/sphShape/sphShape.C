@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphShape.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -37,6 +38,12 @@ Foam::sphShape::sphShape(const word& name, const dictionary& dict)
     if (dict.isDict("initialVelocity"))
     {
         const dictionary& d = dict.subDict("initialVelocity");
+        checkKeys
+        (
+            d,
+            {"type", "root", "axis", "direction", "length", "kL", "tipVelocity"},
+            "the initial velocity of shape " + name
+        );
         const word t(d.get<word>("type"));
         if (t != "cantileverMode")
         {
@@ -91,5 +98,7 @@ Foam::autoPtr<Foam::sphShape> Foam::sphShape::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<sphShape>(cstrIter()(name, dict, dx, nLayers));
+    autoPtr<sphShape> shape(cstrIter()(name, dict, dx, nLayers));
+    checkKeys(dict, shape->keys(), "shape " + name + " (a " + shapeType + ")");
+    return shape;
 }

@@ -196,6 +196,12 @@ public:
     //- Initial velocity of a particle at p
     vector U(const point& p) const;
 
+    //- The keys of its dictionary (the type adds its own)
+    virtual wordList keys() const
+    {
+        return wordList({"type", "material", "fixed", "U", "initialVelocity"});
+    }
+
     //- Bounding box of the region
     virtual boundBox bounds() const = 0;
 

@@ -51,6 +51,7 @@ SourceFiles
 #define sphShapes_tank_H
 
 #include "sphShape.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -80,6 +81,11 @@ public:
     );
 
     virtual ~tank() = default;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphShape::keys(), {"min", "max", "open", "layers"});
+    }
 
     virtual boundBox bounds() const;
 

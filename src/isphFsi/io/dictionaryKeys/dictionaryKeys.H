@@ -1,0 +1,73 @@
+/*---------------------------------------------------------------------------*\
+    isphFsiFoam: incompressible SPH for free-surface flow and fluid-
+    hypoelastic structure interaction, built on OpenFOAM
+    Copyright (C) 2026 isphFsiFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of isphFsiFoam.
+
+    isphFsiFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  It is distributed WITHOUT ANY WARRANTY; see
+    the GNU General Public License in the file COPYING.
+Function
+    Foam::checkKeys
+
+Description
+    Refuses the entries of a dictionary that its reader does not know: a
+    misspelt key (configration for configuration) is an error naming the
+    file, the line and the dictionary, with the keys that dictionary
+    accepts, as a misspelt type name already is, instead of silently
+    falling back to the default.  Every reader of an sphProperties
+    dictionary lists its keys (keys() of the run-time selectable
+    families: the base's and the type's own) and the check runs where the
+    dictionary is read, before the first step.
+
+    Function entries (#include, #includeIfPresent) are expanded by the
+    parser and leave no key; macro references ($name) expand to entries
+    that are checked like any other.
+
+Usage
+    \verbatim
+    checkKeys(dict, kernel->keys(), "the kernel");
+    \endverbatim
+
+See also
+    Foam::sphKernel::New
+    doc/userGuide/sphProperties.md
+
+SourceFiles
+    dictionaryKeys.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dictionaryKeys_H
+#define dictionaryKeys_H
+
+#include "dictionary.H"
+#include "wordList.H"
+#include <initializer_list>
+
+namespace Foam
+{
+
+//- FatalIOError at the first entry of dict whose key is not in known,
+//  naming every unknown key and listing the known ones; what names the
+//  dictionary's reader for the message (e.g. "material water (a
+//  newtonianFluid)")
+void checkKeys
+(
+    const dictionary& dict,
+    const wordList& known,
+    const string& what
+);
+
+//- The keys of a base and those a derived class adds
+wordList joinKeys(const wordList& base, std::initializer_list<word> more);
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
