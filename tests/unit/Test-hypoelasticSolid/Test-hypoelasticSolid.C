@@ -17,8 +17,10 @@ Application
 Description
     The hypoelastic solid's point operations and stress divergence:
       - Jaumann rate under a rigid rotation (u = Omega x r): |S| stays
-        constant and S(t) = R S0 R^T (1e-3 after half a turn, explicit
-        Euler with Omega dt = 1e-4);
+        constant and S(t) = R S0 R^T (1e-3 after an eighth and a quarter
+        of a turn, explicit Euler with Omega dt = 1e-4; at those angles
+        the opposite sense of rotation gives a different S, so a wrong
+        sign of the spin terms fails);
       - uniform simple shear du/dy = g: the analytic hypoelastic solution
         S_xy = G std::sin(g t), S_xx = -S_yy = G (1 - std::cos(g t)) (1e-4 at g t = 1);
       - artificial stress (eqs. 21-24 as corrected) is zero under
@@ -123,26 +125,46 @@ int main(int argc, char *argv[])
 
     const scalar G = 1e6;
 
-    // Rigid rotation about z
+    // Rigid rotation about z.  A symmetric tensor's in-plane part turns
+    // at twice the angle, so half a turn (and a quarter turn: 2 theta = pi
+    // either way) gives the same S for either sense of rotation and cannot
+    // see a wrong sign of the spin terms.  An eighth turn (in-plane part
+    // at +-pi/2) and a quarter turn of the out-of-plane part (xz, yz turn
+    // like a vector) can: the check first asserts that the two senses'
+    // exact answers differ by far more than its tolerance
+    for (const scalar turns : {0.125, 0.25})
     {
         const scalar Omega = 1, dt = 1e-4;
         tensor gradU(Zero);
         gradU.xy() = -Omega;    // u = -Omega y
         gradU.yx() = Omega;     // v =  Omega x
-        const symmTensor S0(3e4, 1e4, 0, -2e4, 0, -1e4);
+        const symmTensor S0(3e4, 1e4, 5e3, -2e4, -7e3, -1e4);
         symmTensor S(S0);
-        const label nSteps = label(pi/Omega/dt);
+        const label nSteps = label(2*pi*turns/Omega/dt + 0.5);
         for (label s = 0; s < nSteps; ++s)
         {
             S += dt*sphMaterials::hypoelasticSolid::jaumannRate(S, gradU, G);
         }
         const scalar a = Omega*nSteps*dt;
-        const tensor R(std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1);
-        const tensor Sex(R & tensor(S0) & R.T());
-        check(mag(mag(S) - mag(S0))/mag(S0) < 1e-3, fmt("rigid rotation keeps |S|: "
-            "relative change %.2e after half a turn", mag(mag(S) - mag(S0))/mag(S0)));
-        check(mag(tensor(S) - Sex)/mag(S0) < 1e-3, fmt("rigid rotation rotates S: "
-            "error %.2e", mag(tensor(S) - Sex)/mag(S0)));
+        auto turned = [&S0](const scalar b)
+        {
+            const tensor R
+            (
+                std::cos(b), -std::sin(b), 0, std::sin(b), std::cos(b), 0,
+                0, 0, 1
+            );
+            return tensor(R & tensor(S0) & R.T());
+        };
+        const tensor Sex(turned(a));
+        const scalar sense = mag(Sex - turned(-a))/mag(S0);
+        const std::string at(fmt("%.3g of a turn", turns));
+        check(sense > 0.1, fmt("rigid rotation: the two senses differ by "
+            "%.2f |S0| at ", sense) + at + " (the check sees a sign)");
+        check(mag(mag(S) - mag(S0))/mag(S0) < 1e-3, fmt("rigid rotation keeps "
+            "|S|: relative change %.2e after ", mag(mag(S) - mag(S0))/mag(S0))
+          + at);
+        check(mag(tensor(S) - Sex)/mag(S0) < 1e-3, fmt("rigid rotation rotates "
+            "S: error %.2e after ", mag(tensor(S) - Sex)/mag(S0)) + at);
     }
 
     // Simple shear

@@ -26,6 +26,7 @@ Description
 #include "neighbourList.H"
 #include "Random.H"
 #include "testTools.H"
+#include <cmath>
 #include <map>
 
 using namespace Foam;
@@ -69,7 +70,7 @@ int main(int argc, char *argv[])
             + "D: same number of pairs (" + std::to_string(fast.nPairs())
             + " vs " + std::to_string(brute.nPairs()) + ")");
 
-        label nBadRow = 0, nSelf = 0;
+        label nBadRow = 0, nSelf = 0, nNaN = 0;
         scalar worstW = 0, worstG = 0;
         for (label a = 0; a < n; ++a)
         {
@@ -82,8 +83,12 @@ int main(int argc, char *argv[])
                 if (b == a) ++nSelf;
                 auto it = bk.find(b);
                 if (it == bk.end()) { ++nBadRow; continue; }
-                worstW = max(worstW, mag(fast.W(q) - brute.W(it->second)));
-                worstG = max(worstG, mag(fast.gradW(q) - brute.gradW(it->second)));
+                // NaN-aware: a NaN difference is kept (max() would drop it)
+                const scalar dW = mag(fast.W(q) - brute.W(it->second));
+                const scalar dG = mag(fast.gradW(q) - brute.gradW(it->second));
+                if (!(dW <= worstW)) worstW = dW;
+                if (!(dG <= worstG)) worstG = dG;
+                if (!std::isfinite(mag(fast.gradW(q)))) ++nNaN;
             }
         }
         check(nBadRow == 0, std::to_string(nDim) + "D: every row holds the brute-force neighbours");
@@ -92,6 +97,7 @@ int main(int argc, char *argv[])
         // the brute force pair by pair)
         check(worstW == 0 && worstG == 0, kernelType + " " + std::to_string(nDim) + "D: identical W and grad W");
         check(fast.end(0) - fast.begin(0) > 0, std::to_string(nDim) + "D: duplicate particles are neighbours");
+        check(nNaN == 0, kernelType + " " + std::to_string(nDim) + "D: every grad W finite (duplicates: r = 0)");
 
         // Rebuilding after a move gives the same result as a fresh list
         x += vector(0.3*dx, -0.2*dx, 0);

@@ -32,6 +32,7 @@ Description
 #include "mathematicalConstants.H"
 #include "tensor.H"
 #include "testTools.H"
+#include <cmath>
 
 using namespace Foam;
 using namespace Foam::testTools;
@@ -69,6 +70,22 @@ int main(int argc, char *argv[])
                     nDim == 2 ? 2*constant::mathematical::pi*r
                   : 4*constant::mathematical::pi*r*r;
                 I += k->W(r)*shell*R/nq;
+            }
+            // At r = 0 (coincident particles) grad W is its limit, zero;
+            // NaN fails both tests (every comparison with NaN is false)
+            {
+                const vector g0 = k->gradW(vector::zero, 0);
+                scalar W1[1] = {0};
+                vector G1[1] = {vector::zero};
+                k->evaluate(1, W1, G1);
+                check
+                (
+                    std::isfinite(mag(g0)) && mag(g0) == 0
+                 && std::isfinite(mag(G1[0])) && mag(G1[0]) == 0
+                 && std::isfinite(W1[0]) && W1[0] > 0,
+                    kName + " " + std::to_string(nDim)
+                  + "D: grad W = 0 and W = W(0) at r = 0"
+                );
             }
             check(mag(I - 1) < 1e-6, kName + " " + std::to_string(nDim)
                 + "D: integral of W = " + std::to_string(I));

@@ -106,7 +106,11 @@ protected:
             {
                 const scalar r = W[q];
                 W[q] = k.norm_*k.Shape::w(r/k.h_);
-                gradW[q] = ((k.norm_*k.Shape::dwdq(r/k.h_)/k.h_)/r)*gradW[q];
+                // r = 0 (coincident particles): grad W -> W''(0) r_ab = 0
+                gradW[q] =
+                    r > 0
+                  ? ((k.norm_*k.Shape::dwdq(r/k.h_)/k.h_)/r)*gradW[q]
+                  : vector::zero;
             }
         }
 
@@ -161,7 +165,7 @@ public:
         virtual scalar dwdq(const scalar q) const = 0;
 
         //- W and grad W of the n pairs of one particle, in place: on entry
-        //  W[k] = |r_ab| > 0 and gradW[k] = r_ab.  One virtual call per
+        //  W[k] = |r_ab| >= 0 and gradW[k] = r_ab (grad W = 0 at r = 0).  One virtual call per
         //  particle in the neighbour list's fill instead of two per pair
         virtual void evaluate(const label n, scalar* W, vector* gradW) const = 0;
 
@@ -175,10 +179,11 @@ public:
         //- dW/dr
         scalar dWdr(const scalar r) const { return norm_*dwdq(r/h_)/h_; }
 
-        //- grad_a W_ab for r_ab = x_a - x_b, r = |r_ab| > 0
+        //- grad_a W_ab for r_ab = x_a - x_b, r = |r_ab|; zero at r = 0,
+        //  its limit (dW/dr -> 0 as r -> 0, so dW/dr / r -> W''(0))
         vector gradW(const vector& rab, const scalar r) const
         {
-            return (dWdr(r)/r)*rab;
+            return r > 0 ? (dWdr(r)/r)*rab : vector::zero;
         }
 };
 
