@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphFieldAverage.H"
+#include "dictionaryKeys.H"
 #include "sphScene.H"
 #include "sphKernel.H"
 #include "volFields.H"
@@ -46,6 +47,11 @@ Foam::functionObjects::sphFieldAverage::sphFieldAverage
 bool Foam::functionObjects::sphFieldAverage::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
+    checkKeys
+    (
+        dict, functionObjectKeys({"kind"}),
+        "function object " + name() + " (a sphFieldAverage)"
+    );
     kindName_ = dict.getOrDefault<word>("kind", "fluid");
     if (kindName_ == "fluid") kind_ = sphParticles::FLUID;
     else if (kindName_ == "solid") kind_ = sphParticles::SOLID;

@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphParticleProbe.H"
+#include "dictionaryKeys.H"
 #include "sphScene.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OFstream.H"
@@ -46,6 +47,11 @@ bool Foam::functionObjects::sphParticleProbe::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
+    checkKeys
+    (
+        dict, functionObjectKeys({"points", "material"}),
+        "function object " + name() + " (a sphParticleProbe)"
+    );
     points_ = dict.get<pointField>("points");
     material_ = dict.getOrDefault<word>("material", word::null);
     if (points_.empty())

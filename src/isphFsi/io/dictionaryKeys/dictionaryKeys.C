@@ -72,4 +72,24 @@ Foam::wordList Foam::joinKeys
 }
 
 
+Foam::wordList Foam::functionObjectKeys(std::initializer_list<word> more)
+{
+    // functionObject, timeFunctionObject, timeControl, regionFunctionObject
+    // and writeFile of OpenFOAM v1912
+    return joinKeys
+    (
+        wordList
+        ({
+            "type", "libs", "functionObjectLibs", "region", "subRegion",
+            "enabled", "log", "timeStart", "timeEnd", "executeControl",
+            "executeInterval", "writeControl", "writeInterval",
+            "outputControl", "outputInterval", "controlMode", "deltaTCoeff",
+            "nStepsToStartTimeChange", "triggerStart", "triggerEnd",
+            "writePrecision", "writeToFile", "useUserTime"
+        }),
+        more
+    );
+}
+
+
 // ************************************************************************* //

@@ -66,6 +66,11 @@ void checkKeys
 //- The keys of a base and those a derived class adds
 wordList joinKeys(const wordList& base, std::initializer_list<word> more);
 
+//- The entries OpenFOAM's function-object framework reads (type, libs,
+//  region, enabled, log, the execute/write controls, time window,
+//  writeFile's) and those a function object adds
+wordList functionObjectKeys(std::initializer_list<word> more);
+
 } // End namespace Foam
 
 #endif
