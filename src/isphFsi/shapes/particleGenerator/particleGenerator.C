@@ -97,6 +97,7 @@ void Foam::particleGenerator::generate
     const scalar vol = pow(dx, nDim);
     label n = 0;
     labelList count(shapes.size(), 0);
+    labelList shapeOf(owner.size());
     for (const auto& site : owner)
     {
         const label k = std::get<0>(site.first);
@@ -113,12 +114,14 @@ void Foam::particleGenerator::generate
         particles.rho()[n] = materials.rho0()[mi];
         particles.m()[n] = materials.rho0()[mi]*vol;
         particles.fixed()[n] = shapes[s].fixed();
-        particles.U()[n] =
-            particles.moves(n) ? shapes[s].U(p) : vector::zero;
+        particles.U()[n] = vector::zero;
+        shapeOf[n] = s;
         particles.origId()[n] = n;
         ++count[s];
         ++n;
     }
+
+    setInitialFields(shapes, shapeOf, materials, particles);
 
     Info<< "Generated " << n << " particles at spacing " << dx << ":" << nl;
     forAll(shapes, s)
@@ -129,3 +132,34 @@ void Foam::particleGenerator::generate
             << nl;
     }
 }
+
+void Foam::particleGenerator::setInitialFields
+(
+    const PtrList<sphShape>& shapes,
+    const labelList& shapeOf,
+    const sphMaterialList& materials,
+    sphParticles& particles
+)
+{
+    forAll(shapes, s)
+    {
+        DynamicList<label> ids, moving;
+        forAll(shapeOf, i)
+        {
+            if (shapeOf[i] != s) continue;
+            ids.append(i);
+            if (particles.moves(i)) moving.append(i);
+        }
+        if (ids.empty()) continue;
+        const vectorField xm(particles.x(), moving);
+        const tmp<vectorField> tU(shapes[s].U(xm));
+        forAll(moving, k) { particles.U()[moving[k]] = tU()[k]; }
+        const vectorField x(particles.x(), ids);
+        const scalar rho0 = materials.rho0()[particles.material()[ids[0]]];
+        const tmp<scalarField> tp(shapes[s].p(x, rho0));
+        forAll(ids, k) { particles.p()[ids[k]] = tp()[k]; }
+    }
+}
+
+
+// ************************************************************************* //

@@ -44,13 +44,27 @@ SourceFiles
 #include "sphMaterialList.H"
 #include "dictionary.H"
 #include "point.H"
+#include "PtrList.H"
 
 namespace Foam
 {
 
+class sphShape;
+
 class particleGenerator
 {
     const dictionary& dict_;
+
+    //- The initial velocity of each shape's moving particles and the
+    //  initial pressure of all its particles (shapeOf: the shape of each
+    //  particle), one evaluation per shape and field
+    static void setInitialFields
+    (
+        const PtrList<sphShape>& shapes,
+        const labelList& shapeOf,
+        const sphMaterialList& materials,
+        sphParticles& particles
+    );
 
 public:
 

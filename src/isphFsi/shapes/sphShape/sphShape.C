@@ -26,53 +26,30 @@ Foam::sphShape::sphShape(const word& name, const dictionary& dict)
     name_(name),
     dict_(dict),
     material_(dict.get<word>("material")),
-    fixed_(dict.getOrDefault<bool>("fixed", false)),
-    U_(dict.getOrDefault<vector>("U", Zero)),
-    root_(Zero),
-    axis_(1, 0, 0),
-    dir_(0, 1, 0),
-    length_(1),
-    kL_(1.875),
-    tipU_(0)
+    fixed_(dict.getOrDefault<bool>("fixed", false))
 {
-    if (dict.isDict("initialVelocity"))
+    if (dict.found("initialVelocity") && dict.found("U"))
     {
-        const dictionary& d = dict.subDict("initialVelocity");
-        checkKeys
-        (
-            d,
-            {"type", "root", "axis", "direction", "length", "kL", "tipVelocity"},
-            "the initial velocity of shape " + name
-        );
-        const word t(d.get<word>("type"));
-        if (t != "cantileverMode")
-        {
-            FatalIOErrorInFunction(d)
-                << "Unknown initialVelocity type " << t
-                << ", valid: (cantileverMode)" << exit(FatalIOError);
-        }
-        root_ = d.get<point>("root");
-        axis_ = normalised(d.get<vector>("axis"));
-        dir_ = normalised(d.get<vector>("direction"));
-        length_ = d.get<scalar>("length");
-        kL_ = d.getOrDefault<scalar>("kL", 1.87510407);
-        tipU_ = d.get<scalar>("tipVelocity");
+        FatalIOErrorInFunction(dict)
+            << "Shape " << name << ": give its initial velocity as U or as"
+            << " initialVelocity, not both" << exit(FatalIOError);
     }
-}
-
-Foam::vector Foam::sphShape::U(const point& p) const
-{
-    if (tipU_ == 0) return U_;
-    const scalar s = (p - root_) & axis_;
-    if (s <= 0) return Zero;
-    const scalar k = kL_/length_, ks = k*s;
-    const scalar M = std::sin(kL_) + std::sinh(kL_);
-    const scalar N = std::cos(kL_) + std::cosh(kL_);
-    const scalar Q =
-        2*(std::cos(kL_)*std::sinh(kL_) - std::sin(kL_)*std::cosh(kL_));
-    const scalar v =
-        tipU_*(M*(std::cos(ks) - std::cosh(ks)) - N*(std::sin(ks) - std::sinh(ks)))/Q;
-    return v*dir_;
+    if (dict.found("initialVelocity"))
+    {
+        U0_ = initialVelocity::New(name, dict.subDict("initialVelocity"));
+    }
+    else
+    {
+        // U (default zero) is short for initialVelocity { type uniform; }
+        dictionary uniform;
+        uniform.add("type", "uniform");
+        uniform.add("U", dict.getOrDefault<vector>("U", Zero));
+        U0_ = initialVelocity::New(name, uniform);
+    }
+    if (dict.found("initialPressure"))
+    {
+        p0_ = initialPressure::New(name, dict.subDict("initialPressure"));
+    }
 }
 
 Foam::autoPtr<Foam::sphShape> Foam::sphShape::New

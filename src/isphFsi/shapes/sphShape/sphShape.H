@@ -24,16 +24,12 @@ Description
     the last one.  A site on a shape's boundary (within 1e-6 dx) cannot be
     given to a side and is refused; move the shape by dx/2.
 
-    The initial velocity is a uniform U or, with initialVelocity
-    cantileverMode, the first bending mode of a cantilever (Gray, Monaghan
-    & Swift 2001, section 6):
-
-        v(s) = V [M (cos ks - cosh ks) - N (sin ks - sinh ks)] / Q
-        M = sin kL + sinh kL, N = cos kL + cosh kL,
-        Q = 2 (cos kL sinh kL - sin kL cosh kL),  v(L) = V
-
-    with s the distance from root along axis (v = 0 for s <= 0), L = length,
-    V = tipVelocity, along direction.
+    The initial velocity of its moving particles is an initialVelocity
+    field (run-time selectable: uniform, linearStrain, rigidRotation,
+    cantileverMode, expression; see Foam::initialVelocity); the entry U is
+    short for a uniform one.  The initial pressure of its particles is an
+    initialPressure field (uniform, hydrostatic, expression; see
+    Foam::initialPressure), zero without the entry.
 
 Usage
     In the geometry sub-dictionary of constant/sphProperties:
@@ -68,28 +64,14 @@ Usage
         material        | a name from materials          | yes      |
         fixed           | clamped particles              | no       | false
         U               | uniform initial velocity [m/s] | no       | (0 0 0)
-        initialVelocity | cantileverMode dictionary      | no       | none
+        initialVelocity | a Foam::initialVelocity dict   | no       | U
+        initialPressure | a Foam::initialPressure dict   | no       | p = 0
     \endtable
-    In initialVelocity:
-    \table
-        Property    | Description                | Required | Default
-        type        | cantileverMode             | yes      |
-        root        | root of the cantilever [m] | yes      |
-        axis        | direction of its length    | yes      |
-        direction   | direction of the velocity  | yes      |
-        length      | free length L [m]          | yes      |
-        kL          | mode number kL             | no       | 1.87510407
-        tipVelocity | V = v(L) [m/s]             | yes      |
-    \endtable
-
-    References:
-    \verbatim
-        Gray, J. P., Monaghan, J. J., Swift, R. P. (2001). SPH elastic
-            dynamics. Comput. Methods Appl. Mech. Eng., 190, 6641-6662.
-    \endverbatim
+    (give U or initialVelocity, not both.)
 
 See also
     Foam::particleGenerator
+    Foam::initialVelocity
     Foam::sphShapes::box
     Foam::sphShapes::tank
     Foam::sphShapes::annulus
@@ -107,6 +89,8 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "boundBox.H"
+#include "initialVelocity.H"
+#include "initialPressure.H"
 
 namespace Foam
 {
@@ -124,15 +108,12 @@ protected:
     const dictionary dict_;
     const word material_;
     const bool fixed_;
-    const vector U_;
 
-    // Cantilever mode (tipVelocity 0: uniform U)
-    point root_;
-    vector axis_;
-    vector dir_;
-    scalar length_;
-    scalar kL_;
-    scalar tipU_;
+    //- The initial velocity field (entry initialVelocity, or U)
+    autoPtr<initialVelocity> U0_;
+
+    //- The initial pressure field (entry initialPressure; none: zero)
+    autoPtr<initialPressure> p0_;
 
     //- Classify a signed distance (negative inside) against tol
     static inside classify(const scalar dist, const scalar tol)
@@ -193,13 +174,27 @@ public:
     const dictionary& dict() const { return dict_; }
     const word& material() const { return material_; }
     bool fixed() const { return fixed_; }
-    //- Initial velocity of a particle at p
-    vector U(const point& p) const;
+    //- Initial velocity at the points x (of the shape's moving particles)
+    tmp<vectorField> U(const vectorField& x) const { return U0_->value(x); }
+
+    //- Initial pressure at the points x of its material (density rho0);
+    //  zero without an initialPressure entry
+    tmp<scalarField> p(const vectorField& x, const scalar rho0) const
+    {
+        return
+            p0_.valid()
+          ? p0_->value(x, rho0)
+          : tmp<scalarField>::New(x.size(), Zero);
+    }
 
     //- The keys of its dictionary (the type adds its own)
     virtual wordList keys() const
     {
-        return wordList({"type", "material", "fixed", "U", "initialVelocity"});
+        return wordList
+        ({
+            "type", "material", "fixed", "U", "initialVelocity",
+            "initialPressure"
+        });
     }
 
     //- Bounding box of the region

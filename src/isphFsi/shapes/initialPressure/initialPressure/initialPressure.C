@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+    isphFsiFoam: incompressible SPH for free-surface flow and fluid-
+    hypoelastic structure interaction, built on OpenFOAM
+    Copyright (C) 2026 isphFsiFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of isphFsiFoam.
+
+    isphFsiFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  It is distributed WITHOUT ANY WARRANTY; see
+    the GNU General Public License in the file COPYING.
+\*---------------------------------------------------------------------------*/
+
+#include "initialPressure.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(initialPressure, 0);
+    defineRunTimeSelectionTable(initialPressure, dictionary);
+}
+
+Foam::autoPtr<Foam::initialPressure> Foam::initialPressure::New
+(
+    const word& shape,
+    const dictionary& dict
+)
+{
+    const word modelType(dict.get<word>("type"));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            "initialPressure",
+            modelType,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    autoPtr<initialPressure> model(cstrIter()(shape, dict));
+    checkKeys
+    (
+        dict, model->keys(),
+        "the initial pressure of shape " + shape + " (a " + modelType + ")"
+    );
+    return model;
+}
+
+// ************************************************************************* //

@@ -1,0 +1,47 @@
+/*---------------------------------------------------------------------------*\
+    isphFsiFoam: incompressible SPH for free-surface flow and fluid-
+    hypoelastic structure interaction, built on OpenFOAM
+    Copyright (C) 2026 isphFsiFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of isphFsiFoam.
+
+    isphFsiFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  It is distributed WITHOUT ANY WARRANTY; see
+    the GNU General Public License in the file COPYING.
+\*---------------------------------------------------------------------------*/
+
+#include "uniformPressure.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace initialPressures
+{
+    defineTypeNameAndDebug(uniformPressure, 0);
+    addToRunTimeSelectionTable(initialPressure, uniformPressure, dictionary);
+}
+}
+
+Foam::initialPressures::uniformPressure::uniformPressure
+(
+    const word& shape,
+    const dictionary& dict
+)
+:
+    initialPressure(shape),
+    p_(dict.get<scalar>("p"))
+{}
+
+Foam::tmp<Foam::scalarField> Foam::initialPressures::uniformPressure::value
+(
+    const vectorField& x,
+    const scalar 
+) const
+{
+    return tmp<scalarField>::New(x.size(), p_);
+}
+
+// ************************************************************************* //
