@@ -27,13 +27,6 @@ namespace sphEffects
 }
 }
 
-const Foam::Enum<Foam::sphEffects::solidStress::clampType>
-Foam::sphEffects::solidStress::clampNames
-({
-    { clampType::zero, "zero" },
-    { clampType::mirror, "mirror" },
-});
-
 Foam::sphEffects::solidStress::solidStress
 (
     const word& name,
@@ -49,9 +42,9 @@ Foam::sphEffects::solidStress::solidStress
     hourglass_(dict),
     artificialStress_(materials),
     c_(materials.size(), 0.0),
-    clamp_(clampNames.getOrDefault("clamp", dict, clampType::mirror)),
     model_(solidModel::New(dict)),
-    bodies_(dict)
+    bodies_(dict),
+    clamps_(dict)
 {
     forAll(materials, i)
     {
@@ -89,8 +82,8 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
         << " equationOfState), built because the scene has a solid; velocity"
         << " gradient " << gradient_->type();
     gradient_->describe(os);
-    os  << ", clamp " << clampNames[clamp_] << ", configuration "
-        << model_->configuration();
+    os  << ", clamp " << clampMirror::clampNames[clamps_.clamp()]
+        << ", configuration " << model_->configuration();
     model_->describe(os);
     os  << ", bodies " << bodyContact::bodiesNames[bodies_.bodies()];
     if (bodies_.bodies() == bodyContact::separate)
@@ -123,8 +116,8 @@ void Foam::sphEffects::solidStress::updateState
     }
     gradient_->update(particles, nbrs, particles.body());
 
-    if (mirror_.size() != n) findMirrors(particles, nbrs);
-    gradient_->gradient(particles, nbrs, ghosted(U), gradU_);
+    if (!clamps_.found(n)) clamps_.find(particles, nbrs);
+    gradient_->gradient(particles, nbrs, clamps_.ghosted(U), gradU_);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -137,133 +130,6 @@ void Foam::sphEffects::solidStress::updateState
             );
         p[i] -= dt*Keos_[mat[i]]*tr(gradU_[i]);
     }
-}
-
-void Foam::sphEffects::solidStress::findMirrors
-(
-    const sphParticles& particles,
-    const neighbourList& nbrs
-) const
-{
-    // A clamped particle's ghost velocity is minus the velocity at its
-    // mirror image across the clamp face, so that the velocity data of the
-    // stencils crossing the face are exact for any linear field vanishing
-    // on it: zero data (the clamped particles' own velocity) make the
-    // field kinked at the face, the bending strain at a plate's root is
-    // then underestimated over a layer of width h and the root rotates
-    // (an O(h) error in the period).  The face: the lattice plane half a
-    // spacing beyond the nearest free particles of the same material,
-    // normal to the axis closest to the direction of those particles;
-    // deeper clamped particles take the face of a clamped neighbour
-    const label n = particles.size();
-    const vectorField& x0 = particles.x0();
-    const labelList& kind = particles.kind();
-    const labelList& mat = particles.material();
-    const scalar dx = particles.dx();
-    mirror_.setSize(n);
-    mirror_ = -1;
-    if (clamp_ == clampType::zero) return;
-
-    auto clamped = [&](const label i)
-    {
-        return kind[i] == sphParticles::SOLID && !particles.moves(i);
-    };
-    auto free = [&](const label i, const label j)
-    {
-        return kind[j] == sphParticles::SOLID && particles.moves(j)
-            && mat[j] == mat[i];
-    };
-
-    vectorField normal(n, Zero);
-    // (the face position; GREAT: none yet)
-    scalarField face(n, GREAT);
-    DynamicList<label> freeList;
-    for (label i = 0; i < n; ++i)
-    {
-        if (kind[i] == sphParticles::SOLID && particles.moves(i))
-        {
-            freeList.append(i);
-        }
-        if (!clamped(i)) continue;
-        vector dir(Zero);
-        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
-        {
-            const label j = nbrs.nbr(k);
-            if (free(i, j)) dir += nbrs.W(k)*(x0[j] - x0[i]);
-        }
-        if (magSqr(dir) == 0) continue;
-        direction d = 0;
-        for (direction e = 1; e < particles.nDim(); ++e)
-        {
-            if (mag(dir[e]) > mag(dir[d])) d = e;
-        }
-        vector nrm(Zero);
-        nrm[d] = dir[d] > 0 ? 1 : -1;
-        scalar s = GREAT;
-        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
-        {
-            const label j = nbrs.nbr(k);
-            if (free(i, j)) s = min(s, x0[j] & nrm);
-        }
-        normal[i] = nrm;
-        face[i] = s - 0.5*dx;
-    }
-    // Two sweeps reach the clamped particles within 4h of the free ones,
-    // all that the free particles' forces depend on
-    for (label sweep = 0; sweep < 2; ++sweep)
-    {
-        const scalarField had(face);
-        for (label i = 0; i < n; ++i)
-        {
-            if (!clamped(i) || had[i] < GREAT) continue;
-            for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
-            {
-                const label j = nbrs.nbr(k);
-                if (had[j] < GREAT && mat[j] == mat[i] && clamped(j))
-                {
-                    normal[i] = normal[j];
-                    face[i] = had[j];
-                    break;
-                }
-            }
-        }
-    }
-    label nMirrored = 0, nClamped = 0;
-    for (label i = 0; i < n; ++i)
-    {
-        if (!clamped(i)) continue;
-        ++nClamped;
-        if (face[i] == GREAT) continue;
-        const vector image
-        (
-            x0[i] + 2*(face[i] - (x0[i] & normal[i]))*normal[i]
-        );
-        for (const label j : freeList)
-        {
-            if (mat[j] == mat[i] && magSqr(x0[j] - image) < sqr(0.25*dx))
-            {
-                mirror_[i] = j;
-                ++nMirrored;
-                break;
-            }
-        }
-    }
-    Info<< "solidStress: " << nMirrored << " of " << nClamped
-        << " clamped particles have a mirror ghost" << endl;
-}
-
-const Foam::vectorField& Foam::sphEffects::solidStress::ghosted
-(
-    const vectorField& f
-) const
-{
-    if (mirror_.size() != f.size()) return f;
-    ghost_ = f;
-    forAll(mirror_, i)
-    {
-        if (mirror_[i] >= 0) ghost_[i] = -f[mirror_[i]];
-    }
-    return ghost_;
 }
 
 void Foam::sphEffects::solidStress::addAcceleration
@@ -294,20 +160,13 @@ void Foam::sphEffects::solidStress::addAcceleration
     const labelList& rev = gradient_->rev();
 
     // Velocity with the clamped particles' ghosts
-    const vectorField& Ug = ghosted(U);
-
-    if (mirror_.size() != n)
-    {
-        mirror_.setSize(n);
-        mirror_ = -1;
-    }
-    ghostA_.setSize(n);
-    ghostA_ = Zero;
-    vectorField& ghostA = ghostA_;
+    const vectorField& Ug = clamps_.ghosted(U);
+    clamps_.noneUnlessFound(n);
+    vectorField& ghostA = clamps_.ghostAcceleration(n);
     artificialStress_.update
     (
         particles,
-        [&](const label i) { return stressed(particles, i); }
+        [&](const label i) { return clamps_.stressed(particles, i); }
     );
 
     etaV_.setSize(n);
@@ -320,7 +179,7 @@ void Foam::sphEffects::solidStress::addAcceleration
         forAll(etaK, i)
         {
             etaK[i] = Zero;
-            if (!stressed(particles, i)) continue;
+            if (!clamps_.stressed(particles, i)) continue;
             etaK[i] =
                 m[i]/rho[i]
                *(S[i] - (Keos_[mat[i]] > 0 ? p[i] : 0)*symmTensor::I);
@@ -334,7 +193,7 @@ void Foam::sphEffects::solidStress::addAcceleration
         if
         (
             kind[i] != sphParticles::SOLID
-         || (!particles.moves(i) && mirror_[i] < 0)
+         || (!particles.moves(i) && !clamps_.ghost(i))
         )
         {
             continue;
@@ -351,8 +210,8 @@ void Foam::sphEffects::solidStress::addAcceleration
         // A ghost has no stress of its own (its strain is its image's,
         // counted there): it only carries the velocity data of the stencils
         // crossing the clamp face, and its force goes to its image
-        const bool ghostI = mirror_[i] >= 0;
-        const scalar ownI = stressed(particles, i) ? 1 : 0;
+        const bool ghostI = clamps_.ghost(i);
+        const scalar ownI = clamps_.stressed(particles, i) ? 1 : 0;
         const bool eosI = Keos_[mat[i]] > 0;
         const tensor Ti
         (
@@ -391,7 +250,7 @@ void Foam::sphEffects::solidStress::addAcceleration
             }
             const tensor Sj
             (
-                (stressed(particles, j) ? 1 : 0)
+                (clamps_.stressed(particles, j) ? 1 : 0)
                *(S[j] - (eos ? p[j] : 0)*symmTensor::I)
               - etaV_[j]
             );
@@ -431,11 +290,7 @@ void Foam::sphEffects::solidStress::addAcceleration
     // acts on the image with the opposite sign (the adjoint of the ghost
     // map: energy balances).  Each free particle is the image of at most
     // one ghost
-    forAll(mirror_, i)
-    {
-        const label j = mirror_[i];
-        if (j >= 0) a[j] -= (m[i]/m[j])*ghostA[i];
-    }
+    clamps_.passToImages(m, a);
 }
 
 Foam::scalar Foam::sphEffects::solidStress::maxDeltaT

@@ -117,6 +117,7 @@ See also
     Foam::solidStabilisation::artificialStress
     Foam::solidStabilisation::hourglassControl
     Foam::bodyContact
+    Foam::clampMirror
     Foam::solidModel
     Foam::sphEffects::artificialViscosity
     doc/theory/solids.md
@@ -131,7 +132,6 @@ SourceFiles
 
 #include "sphEffect.H"
 #include "tensor.H"
-#include "Enum.H"
 #include "autoPtr.H"
 #include "neighbourList.H"
 #include "kernelGradient.H"
@@ -139,6 +139,7 @@ SourceFiles
 #include "hourglassControl.H"
 #include "bodyContact.H"
 #include "solidModel.H"
+#include "clampMirror.H"
 
 namespace Foam
 {
@@ -163,23 +164,12 @@ class solidStress
     scalarList c_;
     //- Velocity gradient of each solid particle at x^n
     mutable tensorField gradU_;
-public:
-
-    //- Treatment of clamped particles
-    enum clampType { zero, mirror };
-    static const Enum<clampType> clampNames;
-
-private:
-
-    clampType clamp_;
-
     //- The solid model: updated or total Lagrangian (entry configuration)
     autoPtr<solidModel> model_;
     //- The bodies and their contact (entry bodies)
     bodyContact bodies_;
-    //- The free particle at the mirror image of each clamped particle
-    //  across its clamp face (-1: none, or not clamped)
-    mutable labelList mirror_;
+    //- The clamped particles and their mirror ghosts (entry clamp)
+    clampMirror clamps_;
     //- Stress correction eta_a / V_a of the adjoint divergence (gradient
     //  secondOrder, else 0)
     mutable tensorField etaV_;
@@ -187,34 +177,8 @@ private:
     // Work space of each (sub-)step, kept so that the solid's sub-steps
     // do not allocate
 
-        //- Field with the clamped particles' ghost values (ghosted)
-        mutable vectorField ghost_;
-        //- Force on each ghost, passed on to its image
-        mutable vectorField ghostA_;
         //- eta_k of the adjoint series (gradient secondOrder)
         mutable tensorField etaK_;
-
-    //- Does solid particle i carry its own stress?  Not a clamped one
-    //  with clamp mirror: its ghost's strain is its image's, counted
-    //  there, and a deeper clamped particle would store energy from its
-    //  ghost neighbours' data (about 6 % of the plate's)
-    bool stressed(const sphParticles& particles, const label i) const
-    {
-        return particles.kind()[i] == sphParticles::SOLID
-            && (clamp_ == clampType::zero || particles.moves(i));
-    }
-
-    //- Find mirror_ (once, from the initial positions x0)
-    void findMirrors
-    (
-        const sphParticles& particles,
-        const neighbourList& nbrs
-    ) const;
-
-    //- f with the clamped particles' values replaced by their ghosts,
-    //  minus the value at their mirror image (in ghost_, or f itself
-    //  without mirrors)
-    const vectorField& ghosted(const vectorField& f) const;
 
 public:
 
