@@ -17,9 +17,10 @@ Class
 Description
     The stress of hypoelastic solids (seed paper section II and eq. 27;
     Gray, Monaghan & Swift 2001), built by the scene whenever it has a
-    solid material.  At the start of a step the state is updated with the
-    Jaumann rate (eqs. 6-8), the law of the material
-    (hypoelasticSolid::jaumannRate):
+    solid material: a thin effect that drives the solid model (entry
+    configuration).  At the start of a step the model updates the state
+    with the Jaumann rate (eqs. 6-8), the law of the material
+    (hypoelasticSolid::jaumannRate),
 
         grad u_a   = sum_b (u_b - u_a) (x) psi_ab               (solid b)
         S^{n+1}    = S^n + dt [2 G dev(symm grad u) + S omega^T + omega S]
@@ -112,13 +113,13 @@ Usage
     Measurements of each option: doc/developer/classNotes/solidStress.md.
 
 See also
+    Foam::solidModel
     Foam::sphMaterials::hypoelasticSolid
     Foam::kernelGradient
     Foam::solidStabilisation::artificialStress
     Foam::solidStabilisation::hourglassControl
     Foam::bodyContact
     Foam::clampMirror
-    Foam::solidModel
     Foam::sphEffects::artificialViscosity
     doc/theory/solids.md
 
@@ -131,91 +132,86 @@ SourceFiles
 #define sphEffects_solidStress_H
 
 #include "sphEffect.H"
-#include "tensor.H"
 #include "autoPtr.H"
 #include "neighbourList.H"
-#include "kernelGradient.H"
-#include "artificialStress.H"
-#include "hourglassControl.H"
-#include "bodyContact.H"
 #include "solidModel.H"
-#include "clampMirror.H"
 
 namespace Foam
 {
 namespace sphEffects
 {
 
+/*---------------------------------------------------------------------------*\
+                         Class solidStress Declaration
+\*---------------------------------------------------------------------------*/
+
 class solidStress
 :
     public sphEffect
 {
-    scalarList G_;
-    //- Bulk modulus of the solids with an explicit pressure (else 0)
-    scalarList Keos_;
-    scalar factor_;
-    //- The velocity-gradient operator (entry gradient)
-    autoPtr<kernelGradient> gradient_;
-    //- Hourglass control (entry hourglassControl)
-    solidStabilisation::hourglassControl hourglass_;
-    //- Artificial stress of the materials that have it on
-    solidStabilisation::artificialStress artificialStress_;
-    //- Wave speed sqrt((K_e + 4G/3)/rho) of each material
-    scalarList c_;
-    //- Velocity gradient of each solid particle at x^n
-    mutable tensorField gradU_;
-    //- The solid model: updated or total Lagrangian (entry configuration)
-    autoPtr<solidModel> model_;
-    //- The bodies and their contact (entry bodies)
-    bodyContact bodies_;
-    //- The clamped particles and their mirror ghosts (entry clamp)
-    clampMirror clamps_;
-    //- Stress correction eta_a / V_a of the adjoint divergence (gradient
-    //  secondOrder, else 0)
-    mutable tensorField etaV_;
+    // Private Data
 
-    // Work space of each (sub-)step, kept so that the solid's sub-steps
-    // do not allocate
+        //- Factor of the time-step bound (entry deltaTFactor)
+        scalar factor_;
 
-        //- eta_k of the adjoint series (gradient secondOrder)
-        mutable tensorField etaK_;
+        //- The solid model: updated or total Lagrangian (entry
+        //  configuration), with the algorithm of the solids
+        autoPtr<solidModel> model_;
+
 
 public:
 
+    //- Runtime type information
     TypeName("solidStress");
 
-    solidStress
-    (
-        const word& name,
-        const dictionary& dict,
-        const sphMaterialList& materials
-    );
 
+    // Constructors
+
+        solidStress
+        (
+            const word& name,
+            const dictionary& dict,
+            const sphMaterialList& materials
+        );
+
+
+    //- Destructor
     virtual ~solidStress() = default;
 
-    virtual bool solidOnly() const { return true; }
 
-    virtual void describe(Ostream& os) const;
+    // Member Functions
 
-    virtual void updateState
-    (
-        sphParticles& particles,
-        const neighbourList& nbrs,
-        const scalar dt
-    ) const;
+        virtual bool solidOnly() const { return true; }
 
-    virtual void addAcceleration
-    (
-        const sphParticles& particles,
-        const neighbourList& nbrs,
-        const vectorField& U,
-        vectorField& a
-    ) const;
+        virtual void describe(Ostream& os) const;
 
-    virtual scalar maxDeltaT(const sphParticles&, const scalar h) const;
+        //- The solid model's state update (bodies, grad u, S and p)
+        virtual void updateState
+        (
+            sphParticles& particles,
+            const neighbourList& nbrs,
+            const scalar dt
+        ) const;
+
+        //- The solid model's stress divergence
+        virtual void addAcceleration
+        (
+            const sphParticles& particles,
+            const neighbourList& nbrs,
+            const vectorField& U,
+            vectorField& a
+        ) const;
+
+        //- deltaTFactor h/c of the largest wave speed c
+        virtual scalar maxDeltaT(const sphParticles&, const scalar h) const;
 };
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace sphEffects
 } // End namespace Foam
 
 #endif
+
+// ************************************************************************* //

@@ -53,7 +53,10 @@ const Foam::neighbourList& Foam::solidModels::totalLagrangian::pairs
 }
 
 
-void Foam::solidModels::totalLagrangian::describe(Ostream& os) const
+void Foam::solidModels::totalLagrangian::describeConfiguration
+(
+    Ostream& os
+) const
 {
     os  << " (the solid's pairs and kernel gradients of x0)";
 }

@@ -24,6 +24,8 @@ Description
     the solid cannot tear or clump, and artificial stress is refused (the
     pairs of x0 have no tensile instability, and its pair force, of the
     x0 kernel and not derived from the strain, would feed the solid).
+    The state update and the stress divergence are the base's
+    (solidModel), over these pairs.
 
 See also
     Foam::solidModel
@@ -66,10 +68,14 @@ public:
 
     // Constructors
 
-        //- Construct from the solidStress dictionary
-        explicit totalLagrangian(const dictionary& dict)
+        //- Construct from the solidStress dictionary and the materials
+        totalLagrangian
+        (
+            const dictionary& dict,
+            const sphMaterialList& materials
+        )
         :
-            solidModel(dict)
+            solidModel(dict, materials)
         {}
 
 
@@ -98,7 +104,7 @@ public:
         }
 
         //- Write " (the solid's pairs and kernel gradients of x0)"
-        virtual void describe(Ostream& os) const;
+        virtual void describeConfiguration(Ostream& os) const;
 };
 
 

@@ -22,6 +22,8 @@ Description
         grad u_a = sum_b (u_b - u_a) (x) psi_ab(x).
 
     Artificial stress may counter the tensile instability of these pairs.
+    The state update and the stress divergence are the base's
+    (solidModel), over these pairs.
 
 See also
     Foam::solidModel
@@ -58,10 +60,14 @@ public:
 
     // Constructors
 
-        //- Construct from the solidStress dictionary
-        explicit updatedLagrangian(const dictionary& dict)
+        //- Construct from the solidStress dictionary and the materials
+        updatedLagrangian
+        (
+            const dictionary& dict,
+            const sphMaterialList& materials
+        )
         :
-            solidModel(dict)
+            solidModel(dict, materials)
         {}
 
 
