@@ -60,8 +60,7 @@ void Foam::solidSubcycle::advance
     const sphEffectList::stepKind solid = sphEffectList::stepKind::solid;
     for (label k = 0; k < nSubSteps_; ++k)
     {
-        xk_ = x;
-        Uk_ = U;
+        advection_.begin(solids_);
         nbrs_.build(x, solids_.nDim());
         effects_.updateState(solids_, nbrs_, dts, solid);
         acc_ = Zero;
@@ -74,13 +73,11 @@ void Foam::solidSubcycle::advance
         }
         // Advection velocity (eq. 35, XSPH of the solids) and position
         // (eq. 36), as in the fluid step
-        Uadv_ = U;
-        effects_.smoothVelocity(solids_, nbrs_, U, Uadv_);
-        #pragma omp parallel for schedule(static)
-        for (label s = 0; s < ns; ++s)
-        {
-            if (solids_.moves(s)) x[s] = xk_[s] + 0.5*dts*(Uadv_[s] + Uk_[s]);
-        }
+        advection_.advect
+        (
+            effects_, solids_, nbrs_, dts,
+            [&](const label s) { return solids_.moves(s); }
+        );
     }
 
     // Copy the state back

@@ -28,7 +28,8 @@ Description
         effects' state update (Jaumann-rate stress, explicit pressure)
         u  += dt_s (body + neighbour accelerations + a_w)
         x   = x^k + dt_s/2 (u^{k+1} + u^k)
-    the same update as the full step gives a solid (eqs. 25-29, 36), with
+    the same update as the full step gives a solid (eqs. 25-29, 36; the
+    advection velocity and position are the step's own, sphAdvection), with
     the water's load held over the fluid step (explicit, staggered
     coupling).  Only moving solid particles change; clamped ones keep
     their place but update their stress.
@@ -45,6 +46,7 @@ SourceFiles
 #include "sphMaterialList.H"
 #include "sphEffectList.H"
 #include "neighbourList.H"
+#include "sphAdvection.H"
 #include "PtrList.H"
 
 namespace Foam
@@ -64,8 +66,11 @@ class solidSubcycle
     //- Size of the cloud map_ was built for
     label nCloud_;
 
+    //- x^k, u^k and the advection of each sub-step, as in the fluid step
+    sphAdvection advection_;
+
     // Work fields
-    vectorField xk_, Uk_, acc_, Uadv_;
+    vectorField acc_;
 
     label nSubSteps_;
 

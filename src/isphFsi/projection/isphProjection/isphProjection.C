@@ -220,21 +220,14 @@ void Foam::isphProjection::correct(sphParticles& particles, const scalar dt)
 
 void Foam::isphProjection::advect(sphParticles& particles, const scalar dt)
 {
-    const label n = particles.size();
     vectorField& x = particles.x();
-    const vectorField& U = particles.U();
 
     // Advection velocity (eq. 35) and final position (eq. 36)
-    Uadv_ = U;
-    effects_.smoothVelocity(particles, nbrs_, U, Uadv_);
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        if (inStep(particles, i))
-        {
-            x[i] = xn_[i] + 0.5*dt*(Uadv_[i] + Un_[i]);
-        }
-    }
+    advection_.advect
+    (
+        effects_, particles, nbrs_, dt,
+        [&](const label i) { return inStep(particles, i); }
+    );
 
     // Particle shifting, from the concentration at the intermediate positions
     effects_.shiftPositions(particles, nbrs_, ppe_.freeSurface(), dt, x);
@@ -255,8 +248,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     const label nDim = particles.nDim();
     vectorField& x = particles.x();
 
-    xn_ = x;
-    Un_ = particles.U();
+    advection_.begin(particles);
     acc_.setSize(particles.size());
 
     clock::time_point t0 = clock::now();

@@ -96,6 +96,7 @@ SourceFiles
 #include "pressurePoisson.H"
 #include "pressureGradient.H"
 #include "solidSubcycle.H"
+#include "sphAdvection.H"
 #include "PtrList.H"
 #include "Enum.H"
 
@@ -144,13 +145,14 @@ class isphProjection
     //- The water's acceleration of each sub-cycled solid particle
     vectorField aWater_;
 
+    //- x^n, u^n and the advection to x^{n+1} (eqs. 35-36), shared with
+    //  the solids' sub-steps
+    sphAdvection advection_;
+
     // Work fields
-    vectorField xn_;
-    vectorField Un_;
     vectorField acc_;
     //- The pressure's acceleration
     vectorField aPressure_;
-    vectorField Uadv_;
 
     sphProfile profile_;
 
