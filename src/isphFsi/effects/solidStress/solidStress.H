@@ -17,9 +17,10 @@ Class
 Description
     The stress of hypoelastic solids (seed paper section II and eq. 27;
     Gray, Monaghan & Swift 2001), built by the scene whenever it has a
-    solid material.  At the start of a step the state is updated with the
-    Jaumann rate (eqs. 6-8), the law of the material
-    (hypoelasticSolid::jaumannRate):
+    solid material: a thin effect that drives the solid model (entry
+    configuration).  At the start of a step the model updates the state
+    with the Jaumann rate (eqs. 6-8), the law of the material
+    (hypoelasticSolid::jaumannRate),
 
         grad u_a   = sum_b (u_b - u_a) (x) psi_ab               (solid b)
         S^{n+1}    = S^n + dt [2 G dev(symm grad u) + S omega^T + omega S]
@@ -112,12 +113,13 @@ Usage
     Measurements of each option: doc/developer/classNotes/solidStress.md.
 
 See also
+    Foam::solidModel
     Foam::sphMaterials::hypoelasticSolid
     Foam::kernelGradient
     Foam::solidStabilisation::artificialStress
     Foam::solidStabilisation::hourglassControl
     Foam::bodyContact
-    Foam::solidModel
+    Foam::clampMirror
     Foam::sphEffects::artificialViscosity
     doc/theory/solids.md
 
@@ -131,14 +133,8 @@ SourceFiles
 
 #include "sphEffect.H"
 #include "dictionaryKeys.H"
-#include "tensor.H"
-#include "Enum.H"
 #include "autoPtr.H"
 #include "neighbourList.H"
-#include "kernelGradient.H"
-#include "artificialStress.H"
-#include "hourglassControl.H"
-#include "bodyContact.H"
 #include "solidModel.H"
 
 namespace Foam
@@ -146,125 +142,89 @@ namespace Foam
 namespace sphEffects
 {
 
+/*---------------------------------------------------------------------------*\
+                         Class solidStress Declaration
+\*---------------------------------------------------------------------------*/
+
 class solidStress
 :
     public sphEffect
 {
-    scalarList G_;
-    //- Bulk modulus of the solids with an explicit pressure (else 0)
-    scalarList Keos_;
-    scalar factor_;
-    //- The velocity-gradient operator (entry gradient)
-    autoPtr<kernelGradient> gradient_;
-    //- Hourglass control (entry hourglassControl)
-    solidStabilisation::hourglassControl hourglass_;
-    //- Artificial stress of the materials that have it on
-    solidStabilisation::artificialStress artificialStress_;
-    //- Wave speed sqrt((K_e + 4G/3)/rho) of each material
-    scalarList c_;
-    //- Velocity gradient of each solid particle at x^n
-    mutable tensorField gradU_;
-public:
+    // Private Data
 
-    //- Treatment of clamped particles
-    enum clampType { zero, mirror };
-    static const Enum<clampType> clampNames;
+        //- Factor of the time-step bound (entry deltaTFactor)
+        scalar factor_;
 
-private:
+        //- The solid model: updated or total Lagrangian (entry
+        //  configuration), with the algorithm of the solids
+        autoPtr<solidModel> model_;
 
-    clampType clamp_;
-
-    //- The solid model: updated or total Lagrangian (entry configuration)
-    autoPtr<solidModel> model_;
-    //- The bodies and their contact (entry bodies)
-    bodyContact bodies_;
-    //- The free particle at the mirror image of each clamped particle
-    //  across its clamp face (-1: none, or not clamped)
-    mutable labelList mirror_;
-    //- Stress correction eta_a / V_a of the adjoint divergence (gradient
-    //  secondOrder, else 0)
-    mutable tensorField etaV_;
-
-    // Work space of each (sub-)step, kept so that the solid's sub-steps
-    // do not allocate
-
-        //- Field with the clamped particles' ghost values (ghosted)
-        mutable vectorField ghost_;
-        //- Force on each ghost, passed on to its image
-        mutable vectorField ghostA_;
-        //- eta_k of the adjoint series (gradient secondOrder)
-        mutable tensorField etaK_;
-
-    //- Does solid particle i carry its own stress?  Not a clamped one
-    //  with clamp mirror: its ghost's strain is its image's, counted
-    //  there, and a deeper clamped particle would store energy from its
-    //  ghost neighbours' data (about 6 % of the plate's)
-    bool stressed(const sphParticles& particles, const label i) const
-    {
-        return particles.kind()[i] == sphParticles::SOLID
-            && (clamp_ == clampType::zero || particles.moves(i));
-    }
-
-    //- Find mirror_ (once, from the initial positions x0)
-    void findMirrors
-    (
-        const sphParticles& particles,
-        const neighbourList& nbrs
-    ) const;
-
-    //- f with the clamped particles' values replaced by their ghosts,
-    //  minus the value at their mirror image (in ghost_, or f itself
-    //  without mirrors)
-    const vectorField& ghosted(const vectorField& f) const;
 
 public:
 
+    //- Runtime type information
     TypeName("solidStress");
 
-    solidStress
-    (
-        const word& name,
-        const dictionary& dict,
-        const sphMaterialList& materials
-    );
 
+    // Constructors
+
+        solidStress
+        (
+            const word& name,
+            const dictionary& dict,
+            const sphMaterialList& materials
+        );
+
+
+    //- Destructor
     virtual ~solidStress() = default;
 
-    virtual bool solidOnly() const { return true; }
 
-    virtual void describe(Ostream& os) const;
+    // Member Functions
 
-    virtual wordList keys() const
-    {
-        return joinKeys
+        virtual bool solidOnly() const { return true; }
+
+        virtual wordList keys() const
+        {
+            return joinKeys
+            (
+                sphEffect::keys(),
+                {
+                    "gradient", "hessianCorrections", "hourglassControl",
+                    "clamp", "configuration", "bodies", "deltaTFactor"
+                }
+            );
+        }
+
+        virtual void describe(Ostream& os) const;
+
+        //- The solid model's state update (bodies, grad u, S and p)
+        virtual void updateState
         (
-            sphEffect::keys(),
-            {
-                "gradient", "hessianCorrections", "hourglassControl",
-                "clamp", "configuration", "bodies", "deltaTFactor"
-            }
-        );
-    }
+            sphParticles& particles,
+            const neighbourList& nbrs,
+            const scalar dt
+        ) const;
 
-    virtual void updateState
-    (
-        sphParticles& particles,
-        const neighbourList& nbrs,
-        const scalar dt
-    ) const;
+        //- The solid model's stress divergence
+        virtual void addAcceleration
+        (
+            const sphParticles& particles,
+            const neighbourList& nbrs,
+            const vectorField& U,
+            vectorField& a
+        ) const;
 
-    virtual void addAcceleration
-    (
-        const sphParticles& particles,
-        const neighbourList& nbrs,
-        const vectorField& U,
-        vectorField& a
-    ) const;
-
-    virtual scalar maxDeltaT(const sphParticles&, const scalar h) const;
+        //- deltaTFactor h/c of the largest wave speed c
+        virtual scalar maxDeltaT(const sphParticles&, const scalar h) const;
 };
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace sphEffects
 } // End namespace Foam
 
 #endif
+
+// ************************************************************************* //
