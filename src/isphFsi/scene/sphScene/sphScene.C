@@ -65,17 +65,34 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
     timeControl_(mesh.time()),
     guard_()
 {
+    checkRun();
+    readKernel();
+    logMaterials();
+    buildModels();
+    const label nLayers = buildParticles();
+    checkParticles();
+    startBoundaries(nLayers);
+    checkDomain();
+    logParticles();
+    guard_.reset(new runGuard(mesh.time(), particles_, cloudIO_, hasSolid_));
+}
+
+Foam::sphScene::~sphScene()
+{}
+
+void Foam::sphScene::checkRun() const
+{
     if (Pstream::parRun())
     {
         FatalErrorInFunction
             << "isphFsiFoam runs serially (threads via OpenMP); "
             << "do not start it with mpirun -parallel" << exit(FatalError);
     }
-    if (nDim_ == 2 && mesh.solutionD()[vector::Z] != -1)
+    if (nDim_ == 2 && mesh_.solutionD()[vector::Z] != -1)
     {
         FatalErrorInFunction
             << "2D cases must have z as the empty direction of the "
-            << "background mesh (solution directions " << mesh.solutionD()
+            << "background mesh (solution directions " << mesh_.solutionD()
             << ")" << exit(FatalError);
     }
     if (nDim_ == 1)
@@ -83,8 +100,10 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
         FatalErrorInFunction
             << "1D cases are not supported" << exit(FatalError);
     }
+}
 
-    // Kernel
+void Foam::sphScene::readKernel()
+{
     const dictionary& kDict = dict_.subDict("kernel");
     const scalar hByDx = readPositive(kDict, "hByDx", dimless);
     kernel_ = sphKernel::New(kDict, nDim_, hByDx*dx_);
@@ -92,14 +111,22 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
     Info<< nl << "SPH scene (" << nDim_ << "D), particle spacing " << dx_
         << " m, h = " << kernel_->h() << " m (" << hByDx << " dx), kernel "
         << kernel_->type() << " with support " << kernel_->support() << " m"
-        << nl << nl << "Materials:" << nl;
+        << nl;
+}
+
+void Foam::sphScene::logMaterials() const
+{
+    Info<< nl << "Materials:" << nl;
     forAll(materials_, i)
     {
         Info<< "    ";
         materials_[i].describe(Info);
         Info<< nl;
     }
+}
 
+void Foam::sphScene::buildModels()
+{
     effects_.reset
     (
         new sphEffectList(dict_.subOrEmptyDict("effects"), materials_, hasSolid_)
@@ -122,15 +149,17 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
             dict_, kernel_(), materials_, effects_(), boundaries_(), nDim_
         )
     );
+}
 
-    // Particles: read back at a restart, else generated
+Foam::label Foam::sphScene::buildParticles()
+{
     const scalar zPlane =
-        0.5*(mesh.bounds().min().z() + mesh.bounds().max().z());
+        0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
     const label nLayers = label(std::ceil(kernel_->support()/dx_ - 1e-9));
-    if (cloudIO_.found() && mesh.time().value() > 0)
+    if (cloudIO_.found() && mesh_.time().value() > 0)
     {
         Info<< nl << "Reading particles of cloud " << cloudIO_.cloudName()
-            << " at time " << mesh.time().timeName() << nl;
+            << " at time " << mesh_.time().timeName() << nl;
         projection_->restoreDry(cloudIO_.read(particles_, materials_));
     }
     else
@@ -142,7 +171,11 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
             dict_.getOrDefault<point>("latticeOrigin", Zero), zPlane
         );
     }
+    return nLayers;
+}
 
+void Foam::sphScene::checkParticles() const
+{
     const FixedList<label, 3> nk = particles_.countKinds();
     if (nk[sphParticles::FLUID] + nk[sphParticles::SOLID] == 0)
     {
@@ -150,19 +183,20 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
             << "The scene has no fluid or solid particles: nothing to solve"
             << exit(FatalIOError);
     }
-    // The boundary conditions' particles, at their state of the start time
-    boundaries_->select(particles_, nLayers);
-    boundaries_->beginStep(particles_, mesh.time().value());
-    checkDomain();
-
-    Info<< nl << "Particles: fluid " << nk[0] << ", solid " << nk[1]
-        << ", wall " << nk[2] << nl << endl;
-
-    guard_.reset(new runGuard(mesh.time(), particles_, cloudIO_, hasSolid_));
 }
 
-Foam::sphScene::~sphScene()
-{}
+void Foam::sphScene::startBoundaries(const label nLayers)
+{
+    boundaries_->select(particles_, nLayers);
+    boundaries_->beginStep(particles_, mesh_.time().value());
+}
+
+void Foam::sphScene::logParticles() const
+{
+    const FixedList<label, 3> nk = particles_.countKinds();
+    Info<< nl << "Particles: fluid " << nk[0] << ", solid " << nk[1]
+        << ", wall " << nk[2] << nl << endl;
+}
 
 void Foam::sphScene::checkDomain() const
 {

@@ -97,7 +97,38 @@ class sphScene
         const dictionary& dict, const word& key, const dimensionSet& dims
     );
 
-    void checkDomain() const;
+    // Construction, in this order
+
+        //- Refuse a parallel run and a mesh of unsupported dimension
+        void checkRun() const;
+
+        //- Build the kernel of the kernel sub-dictionary; log the scene
+        //  and the kernel
+        void readKernel();
+
+        //- Log the materials
+        void logMaterials() const;
+
+        //- Build the effects, the boundary conditions and the projection
+        //  step (each logs what it built)
+        void buildModels();
+
+        //- Read the particles back at a restart, else generate them from
+        //  the geometry; returns the wall layers (support/dx, rounded up)
+        label buildParticles();
+
+        //- Refuse a scene without fluid or solid particles
+        void checkParticles() const;
+
+        //- Select the boundary conditions' particles (within nLayers of
+        //  their shapes) and set them to their state of the start time
+        void startBoundaries(const label nLayers);
+
+        //- Refuse particles outside the background mesh
+        void checkDomain() const;
+
+        //- Log the numbers of fluid, solid and wall particles
+        void logParticles() const;
 
 public:
 
