@@ -63,6 +63,7 @@ Usage
             configuration       current;        // reference
             bodies              joined;         // separate
             deltaTFactor        0.25;
+            pressureModel       equationOfState;    // projection
         }
     }
     \endverbatim
@@ -77,6 +78,8 @@ Usage
         configuration      | current or reference     | no       | current
         bodies             | joined or separate       | no       | joined
         deltaTFactor       | factor of the step bound | no       | 0.25
+        pressureModel      | solidPressureModel       | no       | equationOfState
+        ppeRelaxation      | lambda (projection only) | no       | 1
     \endtable
     (type defaults to the entry's name.)
 

@@ -15,17 +15,6 @@ License
 #include "hypoelasticSolid.H"
 #include "addToRunTimeSelectionTable.H"
 #include "dimensionedScalar.H"
-#include "Enum.H"
-
-namespace
-{
-    enum pressureModelType { equationOfState, projection };
-    const Foam::Enum<pressureModelType> pressureModelNames
-    ({
-        { pressureModelType::equationOfState, "equationOfState" },
-        { pressureModelType::projection, "projection" },
-    });
-}
 
 namespace Foam
 {
@@ -42,16 +31,9 @@ Foam::sphMaterials::hypoelasticSolid::hypoelasticSolid
     const dictionary& dict
 )
 :
-    sphMaterial(name, dict, 0, 1),
+    sphMaterial(name, dict, 0),
     E_(dimensionedScalar("E", dimPressure, dict).value()),
     nu_(dimensionedScalar("nu", dimless, dict).value()),
-    explicitPressure_
-    (
-        pressureModelNames.getOrDefault
-        (
-            "pressureModel", dict, pressureModelType::equationOfState
-        ) == pressureModelType::equationOfState
-    ),
     artificialStress_(true),
     epsilon_(0.3),
     n_(4)
@@ -62,13 +44,13 @@ Foam::sphMaterials::hypoelasticSolid::hypoelasticSolid
             << "Material " << name << ": Young's modulus E must be positive"
             << exit(FatalIOError);
     }
-    if (nu_ < 0 || nu_ > 0.5 || (explicitPressure_ && nu_ == 0.5))
+    if (nu_ < 0 || nu_ > 0.5)
     {
         FatalIOErrorInFunction(dict)
             << "Material " << name << ": Poisson's ratio nu must be in "
-            << (explicitPressure_ ? "[0, 0.5) (0.5, incompressible, needs "
-                "pressureModel projection)" : "[0, 0.5]")
-            << ", not " << nu_ << exit(FatalIOError);
+            << "[0, 0.5] (0.5, incompressible, needs solidStress "
+            << "{ pressureModel projection; }), not " << nu_
+            << exit(FatalIOError);
     }
     if (dict.found("artificialStress") && !dict.isDict("artificialStress"))
     {
@@ -92,9 +74,7 @@ void Foam::sphMaterials::hypoelasticSolid::describe(Ostream& os) const
 {
     sphMaterial::describe(os);
     os  << ", E " << E_ << " Pa, nu " << nu_ << " (G " << shearModulus()
-        << " Pa, K " << bulkModulus() << " Pa), pressure "
-        << (explicitPressure_ ? "equationOfState" : "projection")
-        << ", artificial stress ";
+        << " Pa, K " << bulkModulus() << " Pa), artificial stress ";
     if (artificialStress_) os << "epsilon " << epsilon_ << " n " << n_;
     else os << "off";
 }

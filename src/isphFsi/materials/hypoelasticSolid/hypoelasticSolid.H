@@ -24,22 +24,14 @@ Description
     G = E / (2 (1 + nu)), and the pressure from the bulk modulus
     K = E / (3 (1 - 2 nu)),
 
-        dp/dt = -K div u,
+        dp/dt = -K div u
 
-    by one of two models (entry pressureModel):
-      - equationOfState (default): advanced explicitly with S in the state
-        update (Gray et al. 2001), the velocity divergence taken from the
-        same kernel-corrected velocity gradient; the particles enter the
-        water's pressure Poisson equation as a moving boundary, and the
-        time step also respects the bulk wave speed sqrt((K + 4G/3)/rho).
-      - projection: the same pressure Poisson equation as the water (eqs.
-        31-32) with K as an implicit equation of state on the solid's rows
-        and its free surface held at p = 0.  On a thin plate p = 0 on both
-        faces drags the whole pressure to about 0, so the volumetric
-        stress of bending is lost (the oscillating plate's period comes
-        out more than twice too long).
-    The stress acts through the solidStress effect, which the scene builds
-    whenever it has a solid.
+    (K infinite, the solid incompressible, for nu = 0.5).  The material
+    holds the law only; how the pressure is advanced, explicitly or in
+    the pressure Poisson equation, is the solver's choice of
+    solidPressureModel (solidStress { pressureModel ...; }).  The stress
+    acts through the solidStress effect, which the scene builds whenever
+    it has a solid.
 
 Usage
     In constant/sphProperties:
@@ -52,7 +44,6 @@ Usage
             rho             2500;
             E               1e6;
             nu              0;
-            pressureModel   equationOfState;    // or projection
             artificialStress { epsilon 0.3; n 4; }  // or: off
         }
     }
@@ -64,17 +55,15 @@ Usage
         rho              | density [kg/m^3]       | yes      |
         E                | Young's modulus [Pa]   | yes      |
         nu               | Poisson's ratio        | yes      |
-        pressureModel    | see Description        | no       | equationOfState
         artificialStress | see below              | no       | on
         mu               | viscosity [Pa s]       | no       | 0
-        ppeRelaxation    | lambda of eq. 32       | no       | 1
     \endtable
-    E > 0; 0 <= nu < 0.5, or nu = 0.5 (incompressible) with pressureModel
-    projection.  artificialStress { epsilon; n; } (0 <= epsilon < 1,
-    n > 0) defaults to epsilon 0.3, n 4; it is refused with solidStress
-    { configuration reference; }.  ppeRelaxation acts on the solid's rows
-    only with pressureModel projection (the seed paper uses 1.1 on
-    slender solids).
+    E > 0; 0 <= nu <= 0.5, nu = 0.5 (incompressible) only with
+    solidStress { pressureModel projection; }.  artificialStress {
+    epsilon; n; } (0 <= epsilon < 1, n > 0) defaults to epsilon 0.3, n 4;
+    it is refused with solidStress { configuration reference; }.  The
+    entries pressureModel and ppeRelaxation of a material are refused:
+    they are solidStress's (Foam::solidPressureModel).
 
     References:
     \verbatim
@@ -87,6 +76,7 @@ Usage
 
 See also
     Foam::sphMaterial
+    Foam::solidPressureModel
     Foam::sphEffects::solidStress
     Foam::pressurePoisson
 
@@ -113,7 +103,6 @@ class hypoelasticSolid
 {
     scalar E_;
     scalar nu_;
-    bool explicitPressure_;
     bool artificialStress_;
     scalar epsilon_;
     scalar n_;
@@ -137,8 +126,6 @@ public:
     {
         return nu_ < 0.5 ? E_/(3*(1 - 2*nu_)) : 0;
     }
-
-    virtual bool explicitPressure() const { return explicitPressure_; }
 
     //- The law: Jaumann rate of the deviatoric stress (eqs. 6-8 as
     //  corrected) of shear modulus G at velocity gradient gradU,

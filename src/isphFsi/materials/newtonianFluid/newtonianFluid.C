@@ -26,5 +26,5 @@ namespace sphMaterials
 
 Foam::sphMaterials::newtonianFluid::newtonianFluid(const word& name, const dictionary& dict)
 :
-    sphMaterial(name, dict, 0, 1)
+    sphMaterial(name, dict, 0)
 {}

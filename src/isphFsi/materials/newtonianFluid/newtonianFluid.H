@@ -37,7 +37,6 @@ Usage
         type          | Type name: newtonianFluid  | yes      |
         rho           | reference density [kg/m^3] | yes      |
         mu            | dynamic viscosity [Pa s]   | no       | 0
-        ppeRelaxation | lambda of eq. 32           | no       | 1
     \endtable
 
 See also

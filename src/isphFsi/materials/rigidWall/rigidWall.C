@@ -26,5 +26,5 @@ namespace sphMaterials
 
 Foam::sphMaterials::rigidWall::rigidWall(const word& name, const dictionary& dict)
 :
-    sphMaterial(name, dict, 1000, 1)
+    sphMaterial(name, dict, 1000)
 {}

@@ -36,7 +36,6 @@ Usage
         type          | Type name: rigidWall | yes      |
         rho           | density [kg/m^3]     | no       | 1000
         mu            | viscosity [Pa s]     | no       | 0
-        ppeRelaxation | lambda of eq. 32     | no       | 1
     \endtable
 
 See also

@@ -25,16 +25,15 @@ Foam::sphMaterial::sphMaterial
 (
     const word& name,
     const dictionary& dict,
-    const scalar rhoDefault,
-    const scalar lambdaDefault
+    const scalar rhoDefault
 )
 :
     name_(name),
     dict_(dict),
     rho0_(0),
-    mu_(0),
-    lambda_(lambdaDefault)
+    mu_(0)
 {
+    refuseMovedEntries();
     if (rhoDefault > 0)
     {
         rho0_ = dimensionedScalar::getOrDefault
@@ -50,7 +49,6 @@ Foam::sphMaterial::sphMaterial
     (
         "mu", dict, dimDynamicViscosity, 0
     ).value();
-    lambda_ = dict.getOrDefault<scalar>("ppeRelaxation", lambdaDefault);
 
     if (rho0_ <= 0)
     {
@@ -64,11 +62,37 @@ Foam::sphMaterial::sphMaterial
             << "Material " << name_ << ": viscosity mu must not be negative"
             << exit(FatalIOError);
     }
-    if (lambda_ <= 0)
+}
+
+void Foam::sphMaterial::refuseMovedEntries() const
+{
+    // The solver options a material held until the solids' pressure model
+    // got its own family: refused, naming where they live now
+    static const char* const moved[][2] =
     {
-        FatalIOErrorInFunction(dict)
-            << "Material " << name_ << ": ppeRelaxation must be positive"
-            << exit(FatalIOError);
+        {
+            "pressureModel",
+            "the solids' pressure model is an option of the solver, one"
+            " for all solids: effects { solidStress { pressureModel"
+            " equationOfState; } } (or projection; Foam::solidPressureModel)"
+        },
+        {
+            "ppeRelaxation",
+            "the relaxation lambda of eq. 32 belongs to the solids' pressure"
+            " model projection and acts on the solids' rows only: effects {"
+            " solidStress { pressureModel projection; ppeRelaxation 1.1; } }"
+            " (water and walls have none)"
+        }
+    };
+    for (const auto& m : moved)
+    {
+        if (dict_.found(m[0]))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry " << m[0] << " of material " << name_ << " in "
+                << dict_.name() << " is no longer a material's: " << m[1]
+                << exit(FatalIOError);
+        }
     }
 }
 
@@ -76,5 +100,4 @@ void Foam::sphMaterial::describe(Ostream& os) const
 {
     os  << name_ << ": " << type() << ", rho " << rho0_ << " kg/m^3";
     if (mu_ > 0) os << ", mu " << mu_ << " Pa s";
-    if (lambda_ != 1) os << ", ppeRelaxation " << lambda_;
 }

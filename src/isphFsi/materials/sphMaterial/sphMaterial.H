@@ -17,11 +17,14 @@ Class
 Description
     Abstract base of the materials of a scene (run-time selectable): each
     has a name, a reference density rho0, a particle kind (fluid, solid or
-    wall), a dynamic viscosity mu (Morris viscous term, seed paper eq. 26)
-    and the relaxation weight lambda of its rows in the pressure Poisson
-    equation (eq. 32):
+    wall) and a dynamic viscosity mu (Morris viscous term, seed paper eq.
+    26, Foam::sphEffects::viscosity).
 
-        sum_b F_ab (lambda_a p_a - p_b) = (rho*_a - rho0_a)/(rho0_a dt^2)
+    A material holds its law only: the solver's options (the solids'
+    pressure model and the relaxation lambda of eq. 32) belong to
+    Foam::solidPressureModel, and the entries they had in a material
+    (pressureModel, ppeRelaxation) are refused there with a message naming
+    their new place.
 
 Usage
     In constant/sphProperties, one sub-dictionary per material:
@@ -39,12 +42,9 @@ Usage
         type          | Type name of the material       | yes      |
         rho           | reference density rho0 [kg/m^3] | yes      |
         mu            | dynamic viscosity [Pa s]        | no       | 0
-        ppeRelaxation | lambda of eq. 32                | no       | 1
     \endtable
     type is newtonianFluid, rigidWall or hypoelasticSolid; rho > 0,
-    mu >= 0, ppeRelaxation > 0; rho is optional for rigidWall (default
-    1000).  The seed paper uses lambda = 1.1 on slender solids; the default
-    is 1 for every material.
+    mu >= 0; rho is optional for rigidWall (default 1000).
 
 See also
     Foam::sphMaterialList
@@ -79,7 +79,13 @@ protected:
         const dictionary dict_;
         scalar rho0_;
         scalar mu_;
-        scalar lambda_;
+
+
+    // Protected Member Functions
+
+        //- Refuse the entries moved out of the materials (pressureModel,
+        //  ppeRelaxation), naming where they live now
+        void refuseMovedEntries() const;
 
 
 public:
@@ -98,13 +104,13 @@ public:
 
     // Constructors
 
-        //- Read rho (required unless rhoDefault > 0), mu, ppeRelaxation
+        //- Read rho (required unless rhoDefault > 0) and mu; refuse the
+        //  solver options a material no longer holds
         sphMaterial
         (
             const word& name,
             const dictionary& dict,
-            const scalar rhoDefault,
-            const scalar lambdaDefault
+            const scalar rhoDefault
         );
 
         sphMaterial(const sphMaterial&) = delete;
@@ -129,19 +135,14 @@ public:
         const dictionary& dict() const { return dict_; }
         scalar rho0() const { return rho0_; }
         scalar mu() const { return mu_; }
-        scalar lambda() const { return lambda_; }
 
         //- Particle kind of this material
         virtual sphParticles::kindType kind() const = 0;
 
         //- Bulk modulus K of the pressure equation of state of a
-        //  compressible material (0: incompressible, held at rho0)
+        //  compressible material (0: incompressible, held at rho0); how
+        //  dp/dt = -K div u is advanced is the solidPressureModel's
         virtual scalar bulkModulus() const { return 0; }
-
-        //- Is the pressure advanced by the explicit equation of state
-        //  dp/dt = -K div u in the particle's own state update (true), or
-        //  solved for in the pressure Poisson equation (false)?
-        virtual bool explicitPressure() const { return false; }
 
         //- Shear modulus G of the deviatoric stress (0: none)
         virtual scalar shearModulus() const { return 0; }

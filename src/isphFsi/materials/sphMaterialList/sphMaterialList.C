@@ -14,7 +14,11 @@ License
 \*---------------------------------------------------------------------------*/
 #include "sphMaterialList.H"
 
-Foam::sphMaterialList::sphMaterialList(const dictionary& dict)
+Foam::sphMaterialList::sphMaterialList
+(
+    const dictionary& dict,
+    const solidPressureModel& solidPressure
+)
 :
     dict_(dict)
 {
@@ -40,14 +44,22 @@ Foam::sphMaterialList::sphMaterialList(const dictionary& dict)
                 << exit(FatalIOError);
         }
         set(i, sphMaterial::New(names[i], dict.subDict(names[i])));
-        rho0_[i] = operator[](i).rho0();
-        mu_[i] = operator[](i).mu();
-        lambda_[i] = operator[](i).lambda();
-        bulk_[i] = operator[](i).bulkModulus();
-        explicitPressure_[i] = operator[](i).explicitPressure();
-        kind_[i] = operator[](i).kind();
+        const sphMaterial& m = operator[](i);
+        solidPressure.check(m);
+        const bool solid = m.kind() == sphParticles::SOLID;
+        rho0_[i] = m.rho0();
+        mu_[i] = m.mu();
+        lambda_[i] = solid ? solidPressure.relaxation() : 1;
+        bulk_[i] = m.bulkModulus();
+        explicitPressure_[i] = solid && solidPressure.explicitPressure();
+        kind_[i] = m.kind();
     }
 }
+
+Foam::sphMaterialList::sphMaterialList(const dictionary& dict)
+:
+    sphMaterialList(dict, solidPressureModel::New(dictionary())())
+{}
 
 Foam::label Foam::sphMaterialList::index
 (

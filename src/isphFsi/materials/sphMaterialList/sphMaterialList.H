@@ -19,10 +19,15 @@ Description
     sphProperties in the order given (one sub-dictionary per material,
     see sphMaterial); the index of a material is the 'material' field
     written with the particles.  Keeps per-material constants (rho0, mu,
-    kind, lambda) in plain arrays for the particle loops.
+    kind, bulk modulus K) in plain arrays for the particle loops, and
+    with them what the solids' pressure model (solidPressureModel, one
+    for all solids) makes of each material: its own explicit pressure or
+    not, and the relaxation lambda of its rows in the pressure Poisson
+    equation (eq. 32; the model's on solids, 1 on water and walls).
 
 See also
     Foam::sphMaterial
+    Foam::solidPressureModel
 
 SourceFiles
     sphMaterialList.C
@@ -33,6 +38,7 @@ SourceFiles
 #define sphMaterialList_H
 
 #include "sphMaterial.H"
+#include "solidPressureModel.H"
 #include "PtrList.H"
 
 namespace Foam
@@ -52,6 +58,16 @@ class sphMaterialList
 
 public:
 
+    //- The materials, with the solids' pressure given by solidPressure
+    //  (which checks each material)
+    sphMaterialList
+    (
+        const dictionary& materialsDict,
+        const solidPressureModel& solidPressure
+    );
+
+    //- The materials, with the default solids' pressure model
+    //  (equationOfState)
     explicit sphMaterialList(const dictionary& materialsDict);
 
     //- Index of a material by name; FatalIOError listing the valid names
@@ -59,6 +75,8 @@ public:
 
     const scalarList& rho0() const { return rho0_; }
     const scalarList& mu() const { return mu_; }
+    //- lambda of eq. 32 on the material's rows (the solids' pressure
+    //  model's on solids, 1 on the others)
     const scalarList& lambda() const { return lambda_; }
     const scalarList& bulk() const { return bulk_; }
     //- Materials whose pressure is their own explicit equation of state

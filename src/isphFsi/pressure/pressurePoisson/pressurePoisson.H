@@ -28,14 +28,16 @@ Description
 
     n_ab is the number of the pair's particles that move (2 between fluid
     or solid particles, giving the paper's factor 8; 1 for a fluid-wall
-    pair; 0 between walls), lambda_a the ppeRelaxation of the particle's
-    material.  Rows are scaled by m_a, which makes the matrix symmetric
-    (m_a F_ab = m_b F_ba) unless levelTerm full or surfaceConsistency
-    implicit adds an unsymmetric part.  A hypoelastic solid with
-    pressureModel projection adds its implicit equation of state
+    pair; 0 between walls), lambda_a 1 on water and wall rows and on a
+    solid's rows the ppeRelaxation of the solids' pressure model
+    projection (sphMaterialList::lambda).  Rows are scaled by m_a, which
+    makes the matrix symmetric (m_a F_ab = m_b F_ba) unless levelTerm full
+    or surfaceConsistency implicit adds an unsymmetric part.  A
+    hypoelastic solid under the solids' pressure model projection
+    (solidPressureModel) adds its implicit equation of state
     dp/dt = -K div u to its rows, ... + m_a p_a/(K dt^2) = b_a +
-    m_a p_a^n/(K dt^2); with pressureModel equationOfState it is a moving
-    boundary whose rows give the water's pressure on it (boundaryPressure).
+    m_a p_a^n/(K dt^2); under equationOfState it is a moving boundary
+    whose rows give the water's pressure on it (boundaryPressure).
 
     Particles are unknowns (fluid and solid inside the body, walls next to
     them), free surface (p = 0 where the divergence of position

@@ -39,6 +39,28 @@ Foam::scalar Foam::sphScene::readPositive
     return v;
 }
 
+const Foam::dictionary& Foam::sphScene::solidStressDict
+(
+    const dictionary& sphDict
+)
+{
+    if (!sphDict.isDict("effects")) return dictionary::null;
+    const dictionary& effects = sphDict.subDict("effects");
+    for (const word& name : effects.toc())
+    {
+        if
+        (
+            effects.isDict(name)
+         && effects.subDict(name).getOrDefault<word>("type", name)
+         == "solidStress"
+        )
+        {
+            return effects.subDict(name);
+        }
+    }
+    return dictionary::null;
+}
+
 Foam::sphScene::sphScene(const fvMesh& mesh)
 :
     regIOobject
@@ -54,7 +76,8 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
     ),
     nDim_(mesh.nSolutionD()),
     dx_(readPositive(dict_, "particleSpacing", dimLength)),
-    materials_(dict_.subDict("materials")),
+    solidPressure_(solidPressureModel::New(solidStressDict(dict_))),
+    materials_(dict_.subDict("materials"), solidPressure_()),
     kernel_(),
     effects_(),
     boundaries_(),
@@ -121,6 +144,12 @@ void Foam::sphScene::logMaterials() const
     {
         Info<< "    ";
         materials_[i].describe(Info);
+        Info<< nl;
+    }
+    if (hasSolid_)
+    {
+        Info<< "    solids' pressure (solidStress pressureModel) ";
+        solidPressure_->describe(Info);
         Info<< nl;
     }
 }

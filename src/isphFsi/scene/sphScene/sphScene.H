@@ -57,6 +57,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "sphParticles.H"
 #include "sphMaterialList.H"
+#include "solidPressureModel.H"
 #include "sphKernel.H"
 #include "sphEffectList.H"
 #include "sphBoundaryList.H"
@@ -76,6 +77,9 @@ class sphScene
     IOdictionary dict_;
     label nDim_;
     scalar dx_;
+    //- The solids' pressure model (solidStress { pressureModel ...; }),
+    //  selected before the materials, which it checks
+    autoPtr<solidPressureModel> solidPressure_;
     sphMaterialList materials_;
     autoPtr<sphKernel> kernel_;
     //- Built after the kernel and materials are logged
@@ -97,6 +101,10 @@ class sphScene
         const dictionary& dict, const word& key, const dimensionSet& dims
     );
 
+    //- The dictionary of the solidStress effect in the effects of
+    //  sphDict (named solidStress or of that type), else an empty one
+    static const dictionary& solidStressDict(const dictionary& sphDict);
+
     // Construction, in this order
 
         //- Refuse a parallel run and a mesh of unsupported dimension
@@ -106,7 +114,8 @@ class sphScene
         //  and the kernel
         void readKernel();
 
-        //- Log the materials
+        //- Log the materials (and the solids' pressure model if the
+        //  scene has a solid)
         void logMaterials() const;
 
         //- Build the effects, the boundary conditions and the projection
@@ -147,6 +156,10 @@ public:
         const dictionary& dict() const { return dict_; }
         const sphParticles& particles() const { return particles_; }
         const sphMaterialList& materials() const { return materials_; }
+        const solidPressureModel& solidPressure() const
+        {
+            return solidPressure_();
+        }
         const sphKernel& kernel() const { return kernel_(); }
         const isphProjection& projection() const { return projection_(); }
         label nDim() const { return nDim_; }
