@@ -57,6 +57,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "sphParticles.H"
 #include "sphMaterialList.H"
+#include "solidPressureModel.H"
 #include "sphKernel.H"
 #include "sphEffectList.H"
 #include "sphBoundaryList.H"
@@ -76,6 +77,9 @@ class sphScene
     IOdictionary dict_;
     label nDim_;
     scalar dx_;
+    //- The solids' pressure model (solidStress { pressureModel ...; }),
+    //  selected before the materials, which it checks
+    autoPtr<solidPressureModel> solidPressure_;
     sphMaterialList materials_;
     autoPtr<sphKernel> kernel_;
     //- Built after the kernel and materials are logged
@@ -97,7 +101,43 @@ class sphScene
         const dictionary& dict, const word& key, const dimensionSet& dims
     );
 
-    void checkDomain() const;
+    //- The dictionary of the solidStress effect in the effects of
+    //  sphDict (named solidStress or of that type), else an empty one
+    static const dictionary& solidStressDict(const dictionary& sphDict);
+
+    // Construction, in this order
+
+        //- Refuse a parallel run and a mesh of unsupported dimension
+        void checkRun() const;
+
+        //- Build the kernel of the kernel sub-dictionary; log the scene
+        //  and the kernel
+        void readKernel();
+
+        //- Log the materials (and the solids' pressure model if the
+        //  scene has a solid)
+        void logMaterials() const;
+
+        //- Build the effects, the boundary conditions and the projection
+        //  step (each logs what it built)
+        void buildModels();
+
+        //- Read the particles back at a restart, else generate them from
+        //  the geometry; returns the wall layers (support/dx, rounded up)
+        label buildParticles();
+
+        //- Refuse a scene without fluid or solid particles
+        void checkParticles() const;
+
+        //- Select the boundary conditions' particles (within nLayers of
+        //  their shapes) and set them to their state of the start time
+        void startBoundaries(const label nLayers);
+
+        //- Refuse particles outside the background mesh
+        void checkDomain() const;
+
+        //- Log the numbers of fluid, solid and wall particles
+        void logParticles() const;
 
 public:
 
@@ -116,6 +156,10 @@ public:
         const dictionary& dict() const { return dict_; }
         const sphParticles& particles() const { return particles_; }
         const sphMaterialList& materials() const { return materials_; }
+        const solidPressureModel& solidPressure() const
+        {
+            return solidPressure_();
+        }
         const sphKernel& kernel() const { return kernel_(); }
         const isphProjection& projection() const { return projection_(); }
         label nDim() const { return nDim_; }
