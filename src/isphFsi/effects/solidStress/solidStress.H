@@ -194,7 +194,8 @@ public:
                 sphEffect::keys(),
                 {
                     "gradient", "hessianCorrections", "hourglassControl",
-                    "clamp", "configuration", "bodies", "deltaTFactor"
+                    "clamp", "configuration", "bodies", "deltaTFactor",
+                    "pressureModel", "ppeRelaxation"
                 }
             );
         }

@@ -59,6 +59,10 @@ Foam::sphMaterials::hypoelasticSolid::hypoelasticSolid
     else
     {
         const dictionary& a = dict.subOrEmptyDict("artificialStress");
+        checkKeys
+        (
+            a, {"epsilon", "n"}, "the artificial stress of material " + name
+        );
         epsilon_ = a.getOrDefault<scalar>("epsilon", 0.3);
         n_ = a.getOrDefault<scalar>("n", 4);
         if (epsilon_ < 0 || epsilon_ >= 1 || n_ <= 0)

@@ -89,6 +89,7 @@ SourceFiles
 #define sphMaterials_hypoelasticSolid_H
 
 #include "sphMaterial.H"
+#include "dictionaryKeys.H"
 #include "tensor.H"
 #include "symmTensor.H"
 
@@ -152,6 +153,11 @@ public:
     scalar exponent() const { return n_; }
 
     virtual void describe(Ostream& os) const;
+
+    virtual wordList keys() const
+    {
+        return joinKeys(sphMaterial::keys(), {"E", "nu", "artificialStress"});
+    }
 };
 
 } // End namespace sphMaterials

@@ -149,6 +149,12 @@ public:
 
         //- One-line description for the start-up log
         virtual void describe(Ostream& os) const;
+
+        //- The keys of its dictionary (the type adds its own)
+        virtual wordList keys() const
+        {
+            return wordList({"type", "rho", "mu"});
+        }
 };
 
 } // End namespace Foam

@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphMaterial.H"
+#include "dictionaryKeys.H"
 
 Foam::autoPtr<Foam::sphMaterial> Foam::sphMaterial::New
 (
@@ -35,5 +36,10 @@ Foam::autoPtr<Foam::sphMaterial> Foam::sphMaterial::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<sphMaterial>(cstrIter()(name, dict));
+    autoPtr<sphMaterial> material(cstrIter()(name, dict));
+    checkKeys
+    (
+        dict, material->keys(), "material " + name + " (a " + modelType + ")"
+    );
+    return material;
 }

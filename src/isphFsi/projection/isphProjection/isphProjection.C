@@ -61,19 +61,7 @@ Foam::isphProjection::isphProjection
     ),
     dtSolid_(GREAT)
 {
-    // The pressure dictionary is read by the equation, its solver and
-    // terms, and the gradient
-    checkKeys
-    (
-        sphDict.subDict("pressure"), joinKeys(ppe_.keys(), {"gradient"}),
-        "the pressure equation (solver " + ppe_.solver().type() + ")"
-    );
-    checkKeys
-    (
-        sphDict.subDict("timeControl"),
-        {"CFL", "maxDeltaT", "maxSolidSubSteps", "solidSubcycling"},
-        "the time control"
-    );
+    checkInput(sphDict);
     if
     (
         materials.explicitPressure().found(true)
@@ -107,6 +95,24 @@ Foam::isphProjection::isphProjection
             << " unused: no solid is sub-cycled" << endl;
     }
     Info<< "Pressure gradient: " << gradient_->type() << endl;
+}
+
+
+void Foam::isphProjection::checkInput(const dictionary& sphDict) const
+{
+    // The pressure dictionary is read by the equation, its solver and
+    // terms, and the gradient
+    checkKeys
+    (
+        sphDict.subDict("pressure"), joinKeys(ppe_.keys(), {"gradient"}),
+        "the pressure equation (solver " + ppe_.solver().type() + ")"
+    );
+    checkKeys
+    (
+        sphDict.subDict("timeControl"),
+        {"CFL", "maxDeltaT", "maxSolidSubSteps", "solidSubcycling"},
+        "the time control"
+    );
     if (CFL_ <= 0 || CFL_ > 1)
     {
         FatalIOErrorInFunction(sphDict.subDict("timeControl"))
@@ -124,6 +130,7 @@ Foam::isphProjection::isphProjection
             << maxSolidSubSteps_ << exit(FatalIOError);
     }
 }
+
 
 Foam::scalar Foam::isphProjection::maxDeltaT
 (

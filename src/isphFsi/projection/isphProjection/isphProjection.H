@@ -159,6 +159,10 @@ class isphProjection
 
     // Private Member Functions
 
+        //- Refuse unknown keys of pressure and timeControl, and values out
+        //  of range
+        void checkInput(const dictionary& sphDict) const;
+
         //- Does particle i move in this step (not a sub-cycled solid)?
         bool inStep(const sphParticles& particles, const label i) const;
 

@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphScene.H"
+#include "dictionaryKeys.H"
 #include "particleGenerator.H"
 #include "runReport.H"
 #include "Time.H"
@@ -105,6 +106,18 @@ Foam::sphScene::~sphScene()
 
 void Foam::sphScene::checkRun() const
 {
+    // The top level of constant/sphProperties (each sub-dictionary is
+    // checked by its reader)
+    checkKeys
+    (
+        dict_,
+        {
+            "FoamFile", "particleSpacing", "latticeOrigin", "cloudName",
+            "kernel", "materials", "geometry", "effects", "boundaryConditions",
+            "pressure", "timeControl"
+        },
+        "constant/sphProperties"
+    );
     if (Pstream::parRun())
     {
         FatalErrorInFunction
