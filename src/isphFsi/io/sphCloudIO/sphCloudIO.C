@@ -103,10 +103,46 @@ void Foam::sphCloudIO::write
     cloud.write();
 }
 
+namespace
+{
+
+//- Read the cloud's field name into f if present (zero and false if not);
+//  a field of another length than the cloud's is an error
+template<class Type>
+bool readField
+(
+    const Foam::passiveParticleCloud& cloud,
+    const Foam::word& name,
+    const Foam::label n,
+    Foam::List<Type>& f
+)
+{
+    using namespace Foam;
+    IOobject io(cloud.fieldIOobject(name, IOobject::READ_IF_PRESENT));
+    if (!io.typeHeaderOk<IOField<Type>>(true))
+    {
+        f = pTraits<Type>::zero;
+        return false;
+    }
+    f = IOField<Type>(io);
+    if (f.size() != n)
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloud.name() << ": field " << name << " has "
+            << f.size() << " values for " << n << " particles"
+            << exit(FatalError);
+    }
+    return true;
+}
+
+} // End anonymous namespace
+
+
 Foam::labelList Foam::sphCloudIO::read
 (
     sphParticles& particles,
-    const sphMaterialList& materials
+    const sphMaterialList& materials,
+    const bool initial
 ) const
 {
     passiveParticleCloud cloud(mesh_, cloudName_, true);
@@ -128,16 +164,47 @@ Foam::labelList Foam::sphCloudIO::read
         forAll(particles.x(), j) { particles.x()[j].z() = z; }
     }
 
-    auto io = [&](const word& name)
+    // A field: required (a restart, or material), or zero when absent
+    // from an initial state
+    DynamicList<word> defaulted;
+    auto absent = [&](const word& name, const bool required)
     {
-        return cloud.fieldIOobject(name, IOobject::MUST_READ);
+        if (!required)
+        {
+            defaulted.append(name);
+            return;
+        }
+        FatalErrorInFunction
+            << "Cloud " << cloudName_ << " at time "
+            << mesh_.time().timeName() << " has no field " << name << ": "
+            << (
+                   initial
+                 ? "a cloud at the start time is read as the initial state"
+                   " and needs positions and material (the index in"
+                   " materials); remove the time's lagrangian folder to"
+                   " generate the particles from geometry instead"
+                 : "a restart needs every field the solver writes"
+               )
+            << exit(FatalError);
     };
 
-    particles.U() = IOField<vector>(io("U"));
-    particles.p() = IOField<scalar>(io("p"));
-    particles.material() = IOField<label>(io("material"));
-    particles.fixed() = IOField<label>(io("fixed"));
-    particles.x0() = particles.x() - IOField<vector>(io("D"));
+    if (!readField(cloud, "U", n, particles.U())) absent("U", !initial);
+    if (!readField(cloud, "p", n, particles.p())) absent("p", !initial);
+    if (!readField(cloud, "material", n, particles.material()))
+    {
+        absent("material", true);
+    }
+    if (!readField(cloud, "fixed", n, particles.fixed()))
+    {
+        absent("fixed", !initial);
+    }
+    vectorField D(n, Zero);
+    if (!readField(cloud, "D", n, D)) absent("D", !initial);
+    particles.x0() = particles.x() - D;
+    if (defaulted.size())
+    {
+        Info<< "    fields not in the cloud, set to zero: " << defaulted << nl;
+    }
 
     labelList surfaceState;
     IOobject fsio(cloud.fieldIOobject("freeSurface", IOobject::READ_IF_PRESENT));

@@ -24,7 +24,9 @@ Description
         freeSurface (1 free-surface particle, 2 dry wall, 0 otherwise)
         S  (deviatoric stress, when the scene has a solid)
 
-    and reads them back for a restart.  The particle's cell is found in
+    and reads them back for a restart, or as the initial state a user wrote
+    at the start time (then positions and material are required, the other
+    fields default to zero).  The particle's cell is found in
     the background mesh; a particle outside it is an error here, not the
     silent clamp of the particle class.  The cloud's name is the
     cloudName entry of constant/sphProperties (default sphCloud, read by
@@ -75,11 +77,16 @@ public:
     ) const;
 
     //- Read the cloud of the current time; masses from the materials.
-    //  Returns the written surface state (freeSurface field) if present
+    //  Returns the written surface state (freeSurface field) if present.
+    //  A restart (initial false) needs every field the solver writes; an
+    //  initial state (a cloud the user wrote at the start time, initial
+    //  true) needs positions and material, and U, p, fixed and D default
+    //  to zero (the log names those defaulted)
     labelList read
     (
         sphParticles& particles,
-        const sphMaterialList& materials
+        const sphMaterialList& materials,
+        const bool initial = false
     ) const;
 };
 

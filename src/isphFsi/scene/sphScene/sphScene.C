@@ -198,11 +198,19 @@ Foam::label Foam::sphScene::buildParticles()
     const scalar zPlane =
         0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
     const label nLayers = label(std::ceil(kernel_->support()/dx_ - 1e-9));
-    if (cloudIO_.found() && mesh_.time().value() > 0)
+    // A cloud at the start time is read: a restart, or at time 0 the
+    // initial state the user wrote (never replaced by the generated one)
+    if (cloudIO_.found())
     {
+        const bool initial = mesh_.time().value() <= 0;
         Info<< nl << "Reading particles of cloud " << cloudIO_.cloudName()
-            << " at time " << mesh_.time().timeName() << nl;
-        projection_->restoreDry(cloudIO_.read(particles_, materials_));
+            << " at time " << mesh_.time().timeName()
+            << (initial ? " as the initial state (geometry not generated)" : "")
+            << nl;
+        projection_->restoreDry
+        (
+            cloudIO_.read(particles_, materials_, initial)
+        );
     }
     else
     {
