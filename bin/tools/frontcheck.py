@@ -8,15 +8,16 @@ Measured: Z = the largest x of the water particles at each written time.
 Two comparisons, for Tmin <= T <= Tmax (T = t sqrt(2 g / L)):
   - position: Z/L inside the envelope of the experiments at that T widened
     by the experimental spread stated with the data (5 % up to T = 2,
-    growing linearly to 9 % at T = 3).  Reported, not asserted: this solver
-    (like inviscid SPH/BEM solutions in the literature) runs 5-10 % ahead of
-    these experiments from the first written times on, the known effect of
-    the experiments' gate release and bottom friction; see the notes of
-    issue 2 for the measurements at three resolutions and time steps.
+    growing linearly to 9 % at T = 3), reported at the written times;
+    asserted through the delay below (the front of an instantaneous
+    release runs ahead of these gate-released experiments);
   - study error (printed as "ERROR <measure> <value>" for bin/isphStudy):
     the RMS over those times of (Z/L - mean of the experiments at T)/mean;
   - the smallest delay of the time origin (a release that is not
-    instantaneous) that would put every time inside the envelope, reported;
+    instantaneous) that would put every time inside the envelope: asserted
+    at most maxDelay = 5 ms, the time a gate's release takes (the
+    experiments' columns were released by removing a gate or diaphragm,
+    not at once), so the position is gated up to that origin shift;
   - front speed: the least-squares slope d(Z/L)/dT over Tspeed <= T <= Tmax
     inside the range of the experiments' slopes over the same interval,
     widened by the same spread.  A time-origin offset such as a gate
@@ -78,7 +79,8 @@ def _slope(pts, T0, T1):
     return sum((T - mt) * (z - mz) for T, z in sel) / den if den > 0 else None
 
 
-def check(case, L, g, refPath, Tmin=0.8, Tmax=2.5, Tspeed=1.5, name='damBreak'):
+def check(case, L, g, refPath, Tmin=0.8, Tmax=2.5, Tspeed=1.5, name='damBreak',
+          maxDelay=0.005):
     here = os.path.join(case, 'validation')
     ref = read_reference(refPath)
     rows = []
@@ -145,7 +147,7 @@ plot "%s" index 0 w p pt 4 t "Martin & Moyce a = 1.125 in",
             theirs[src] = v
     sp = _spread(Tmax)
     lo, hi = min(theirs.values()) * (1 - sp), max(theirs.values()) * (1 + sp)
-    print('  position inside the experimental envelope at %d of %d times (reported, not asserted)'
+    print('  position inside the experimental envelope at %d of %d times (without a delay)'
           % (len(checked) - len(bad), len(checked)))
     # The delay of the time origin that would put every checked time inside
     # the envelope (the experiments' release is not instantaneous): Z taken
@@ -158,14 +160,16 @@ plot "%s" index 0 w p pt 4 t "Martin & Moyce a = 1.125 in",
         if all(z is not None and r[3] <= z <= r[4] for z, r in zs):
             shift = dT
             break
+    delay = None if shift is None else shift / math.sqrt(2 * g / L)
     if shift is None:
-        print('  no delay of the time origin up to T = 1 puts every time inside the envelope')
+        print('  no delay of the time origin up to T = 1 puts every time inside the envelope  MISS')
     else:
         print('  a delay of the time origin by T = %.3f (%.1f ms) puts every time inside the envelope'
-              % (shift, 1e3 * shift / math.sqrt(2 * g / L)))
+              ' (at most %.0f ms: a gate\'s release)%s'
+              % (shift, 1e3 * delay, 1e3 * maxDelay, '' if delay <= maxDelay + 1e-12 else '  MISS'))
     print('  front speed d(Z/L)/dT over %.1f <= T <= %.1f: %.3f; experiments %s; accepted [%.3f, %.3f]'
           % (Tspeed, Tmax, ours if ours is not None else float('nan'),
              ', '.join('%s %.3f' % kv for kv in sorted(theirs.items())), lo, hi))
-    ok = ours is not None and lo <= ours <= hi
+    ok = ours is not None and lo <= ours <= hi and delay is not None and delay <= maxDelay + 1e-12
     print('PASS' if ok else 'FAIL')
     return ok
