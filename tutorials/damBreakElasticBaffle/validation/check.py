@@ -16,11 +16,14 @@ Criteria of issue 3, asserted in the full run (./Allrun):
     peak, chosen before measuring).
 Reported: the RMS difference from the references' mean up to 0.35 s (the
 error measure of the accuracy-cost study).
-In the short run (./Allrun -test: 4 particles across the baffle, to
-0.3 s) only the timing is asserted -- the start of the motion as above
-and the peak time inside 0.19-0.29 s -- and the amplitude is
-reported: at 4 across the peak overshoots (54.2 mm; 51.2 and 49.8 mm at
-6 and 8 across, see README.md).
+In the short run (./Allrun -test: 4 particles across the baffle, b/4, to
+0.3 s) the same criteria, with the allowance of its spacing from the
+spacing study (README.md, b/4 against b/8 with the same settings): the
+peak at b/4 is 54.2 mm against 49.1 mm at b/8 (+5.1 mm), the curve 8.1 mm
+out against 2.6 mm (+5.5 mm); so at b/4 the peak must lie in
+40.5-57.9 mm (52.8 + 5.1; the coarse baffle overshoots, so the lower
+bound stays) and the curve within TOL + 5.5 mm = 10.5 mm of the
+references' range up to 0.3 s; the timing as above.
 Writes validation/tip.dat and validation/tipDisplacement.png (gnuplot).
 """
 import math
@@ -33,6 +36,8 @@ sys.path.insert(0, os.path.join(os.environ['ISPH_PROJECT_DIR'], 'bin', 'tools'))
 from sphcloud import read_probe  # noqa: E402
 
 TOL = 0.005
+# -test (b/4): the study's shift from b/8 (README.md): peak +5.1 mm, curve +5.5 mm
+PEAK_B4, CURVE_B4 = 0.0051, 0.0055
 here = os.path.dirname(os.path.abspath(__file__))
 case = os.path.dirname(here)
 test = '-test' in sys.argv
@@ -88,9 +93,14 @@ print('MEASURE peak_tip_displacement_m %.6g' % peak)
 print('MEASURE peak_time_s %.4g' % tpeak)
 
 ok = min(refStart) - 0.01 <= start <= max(refStart) + 0.01 and 0.19 <= tpeak <= 0.29
-if not test:
+if test:
+    ok = ok and 0.0405 <= peak <= 0.0528 + PEAK_B4 and worst <= TOL + CURVE_B4 and t[-1] >= 0.3 - 1e-9
+    print('  asserted: timing, peak in 40.5-%.1f mm and the curve within %.1f mm to 0.3 s'
+          ' (the full criteria with the b/4 allowance of the spacing study)'
+          % (1e3 * (0.0528 + PEAK_B4), 1e3 * (TOL + CURVE_B4)))
+else:
     ok = ok and 0.0405 <= peak <= 0.0528 and worst <= TOL and t[-1] >= 0.35
-print('  asserted: %s' % ('timing' if test else 'timing, peak, curve to 0.35 s'))
+    print('  asserted: timing, peak, curve to 0.35 s')
 
 with open(os.path.join(here, 'tip.dat'), 'w') as f:
     f.write('# t Dx_ours ref_min ref_max ref_mean\n')
