@@ -85,25 +85,11 @@ Foam::autoPtr<Foam::sphBoundary> Foam::sphBoundary::New
     }
     const word bcType(dict.get<word>("type"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(bcType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "boundary condition",
-            bcType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<sphBoundary> bc(cstrIter()(name, dict, geometryDict, materials));
-    checkKeys
+    return selectChecked<sphBoundary>
     (
-        dict, bc->keys(), "boundary condition " + name + " (a " + bcType + ")"
+        dict, bcType, "boundary condition", "boundary condition " + name,
+        name, dict, geometryDict, materials
     );
-    return bc;
 }
 
 Foam::string Foam::sphBoundary::target() const

@@ -42,20 +42,8 @@ Foam::autoPtr<Foam::sphEffect> Foam::sphEffect::New
 {
     const word effectType(dict.getOrDefault<word>("type", name));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(effectType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "effect",
-            effectType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<sphEffect> effect(cstrIter()(name, dict, materials));
-    checkKeys(dict, effect->keys(), "effect " + name + " (a " + effectType + ")");
-    return effect;
+    return selectChecked<sphEffect>
+    (
+        dict, effectType, "effect", "effect " + name, name, dict, materials
+    );
 }

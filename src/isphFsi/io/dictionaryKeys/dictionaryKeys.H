@@ -48,6 +48,9 @@ SourceFiles
 #include "dictionary.H"
 #include "wordList.H"
 #include <initializer_list>
+#include <utility>
+#include "autoPtr.H"
+#include "error.H"
 
 namespace Foam
 {
@@ -65,6 +68,34 @@ void checkKeys
 
 //- The keys of a base and those a derived class adds
 wordList joinKeys(const wordList& base, std::initializer_list<word> more);
+
+//- Select the type typeName of a run-time selectable family Base from its
+//  dictionary table, constructed with args, and check dict's keys against
+//  the object's keys(): the one selector of the families (a miss lists
+//  the types, FatalIOErrorInLookup with 'family'; who names the object in
+//  the key check's message, e.g. "shape water")
+template<class Base, class... Args>
+autoPtr<Base> selectChecked
+(
+    const dictionary& dict,
+    const word& typeName,
+    const char* family,
+    const string& who,
+    Args&&... args
+)
+{
+    auto cstrIter = Base::dictionaryConstructorTablePtr_->cfind(typeName);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict, family, typeName, *Base::dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+    autoPtr<Base> object(cstrIter()(std::forward<Args>(args)...));
+    checkKeys(dict, object->keys(), who + " (a " + typeName + ")");
+    return object;
+}
 
 //- The entries OpenFOAM's function-object framework reads (type, libs,
 //  region, enabled, log, the execute/write controls, time window,

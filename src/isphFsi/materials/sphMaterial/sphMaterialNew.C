@@ -23,23 +23,8 @@ Foam::autoPtr<Foam::sphMaterial> Foam::sphMaterial::New
 {
     const word modelType(dict.get<word>("type"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "material",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<sphMaterial> material(cstrIter()(name, dict));
-    checkKeys
+    return selectChecked<sphMaterial>
     (
-        dict, material->keys(), "material " + name + " (a " + modelType + ")"
+        dict, modelType, "material", "material " + name, name, dict
     );
-    return material;
 }

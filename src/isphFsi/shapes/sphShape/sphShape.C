@@ -62,20 +62,8 @@ Foam::autoPtr<Foam::sphShape> Foam::sphShape::New
 {
     const word shapeType(dict.get<word>("type"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(shapeType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "shape",
-            shapeType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<sphShape> shape(cstrIter()(name, dict, dx, nLayers));
-    checkKeys(dict, shape->keys(), "shape " + name + " (a " + shapeType + ")");
-    return shape;
+    return selectChecked<sphShape>
+    (
+        dict, shapeType, "shape", "shape " + name, name, dict, dx, nLayers
+    );
 }

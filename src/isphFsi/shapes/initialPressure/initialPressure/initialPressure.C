@@ -29,26 +29,12 @@ Foam::autoPtr<Foam::initialPressure> Foam::initialPressure::New
 {
     const word modelType(dict.get<word>("type"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "initialPressure",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<initialPressure> model(cstrIter()(shape, dict));
-    checkKeys
+    return selectChecked<initialPressure>
     (
-        dict, model->keys(),
-        "the initial pressure of shape " + shape + " (a " + modelType + ")"
+        dict, modelType, "initialPressure",
+        "the initial pressure of shape " + shape,
+        shape, dict
     );
-    return model;
 }
 
 // ************************************************************************* //

@@ -29,26 +29,12 @@ Foam::autoPtr<Foam::initialVelocity> Foam::initialVelocity::New
 {
     const word modelType(dict.get<word>("type"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "initialVelocity",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<initialVelocity> model(cstrIter()(shape, dict));
-    checkKeys
+    return selectChecked<initialVelocity>
     (
-        dict, model->keys(),
-        "the initial velocity of shape " + shape + " (a " + modelType + ")"
+        dict, modelType, "initialVelocity",
+        "the initial velocity of shape " + shape,
+        shape, dict
     );
-    return model;
 }
 
 // ************************************************************************* //
