@@ -139,6 +139,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "neighbourList.H"
 #include "solidModel.H"
+#include "solidPressureModel.H"
 
 namespace Foam
 {
@@ -189,15 +190,19 @@ public:
 
         virtual wordList keys() const
         {
-            return joinKeys
+            wordList k
             (
-                sphEffect::keys(),
-                {
-                    "gradient", "hessianCorrections", "hourglassControl",
-                    "clamp", "configuration", "bodies", "deltaTFactor",
-                    "pressureModel", "ppeRelaxation"
-                }
+                joinKeys
+                (
+                    sphEffect::keys(),
+                    {
+                        "gradient", "hessianCorrections", "hourglassControl",
+                        "clamp", "configuration", "bodies", "deltaTFactor"
+                    }
+                )
             );
+            k.append(solidPressureModel::entryKeys());
+            return k;
         }
 
         virtual void describe(Ostream& os) const;

@@ -40,7 +40,7 @@ Foam::autoPtr<Foam::sphEffect> Foam::sphEffect::New
     const sphMaterialList& materials
 )
 {
-    const word effectType(dict.getOrDefault<word>("type", name));
+    const word effectType(typeOf(name, dict));
 
     return selectChecked<sphEffect>
     (

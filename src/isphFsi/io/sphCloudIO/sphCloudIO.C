@@ -198,7 +198,7 @@ Foam::labelList Foam::sphCloudIO::read
     {
         absent("fixed", !initial);
     }
-    vectorField D(n, Zero);
+    vectorField D(n);
     if (!readField(cloud, "D", n, D)) absent("D", !initial);
     particles.x0() = particles.x() - D;
     if (defaulted.size())

@@ -26,20 +26,7 @@ Foam::autoPtr<Foam::sphKernel> Foam::sphKernel::New
 
     Info<< "Selecting SPH kernel " << modelType << endl;
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "kernel",
-            modelType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
     // hByDx is read by the scene, which sizes h with it
     checkKeys(dict, {"type", "hByDx"}, "the kernel");
-    return autoPtr<sphKernel>(cstrIter()(dict, nDim, h));
+    return selectFrom<sphKernel>(dict, modelType, "kernel", dict, nDim, h);
 }

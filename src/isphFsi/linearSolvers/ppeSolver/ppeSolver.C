@@ -13,6 +13,7 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "ppeSolver.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -68,20 +69,7 @@ Foam::autoPtr<Foam::ppeSolver> Foam::ppeSolver::New(const dictionary& dict)
 
     Info<< "Selecting pressure solver " << solverType << endl;
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(solverType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "solver",
-            solverType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<ppeSolver>(cstrIter()(dict));
+    return selectFrom<ppeSolver>(dict, solverType, "solver", dict);
 }
 
 Foam::scalar Foam::ppeSolver::residual

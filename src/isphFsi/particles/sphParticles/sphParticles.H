@@ -133,6 +133,20 @@ public:
         //- Copy the fields of this set back to the particles map of whole
         void scatter(sphParticles& whole, const labelList& map) const;
 
+        //- Does particle j belong to the solid body of i (body: the body of
+        //  each particle, -1 not a solid)?  Solid particles share stress
+        //  only within their body (see Foam::bodyContact)
+        static bool bonded
+        (
+            const labelList& kind,
+            const labelList& body,
+            const label i,
+            const label j
+        )
+        {
+            return kind[j] == SOLID && body[j] == body[i];
+        }
+
         //- Can particle i move (not a wall, not clamped)?
         bool moves(const label i) const
         {

@@ -52,8 +52,7 @@ const Foam::dictionary& Foam::sphScene::solidStressDict
         if
         (
             effects.isDict(name)
-         && effects.subDict(name).getOrDefault<word>("type", name)
-         == "solidStress"
+         && sphEffect::typeOf(name, effects.subDict(name)) == "solidStress"
         )
         {
             return effects.subDict(name);

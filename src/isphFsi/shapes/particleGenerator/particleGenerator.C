@@ -15,6 +15,7 @@ License
 #include "particleGenerator.H"
 #include "sphShape.H"
 #include "PtrList.H"
+#include "ListOps.H"
 #include <map>
 #include <tuple>
 
@@ -141,16 +142,16 @@ void Foam::particleGenerator::setInitialFields
     sphParticles& particles
 )
 {
+    const labelListList ofShape(invertOneToMany(shapes.size(), shapeOf));
     forAll(shapes, s)
     {
-        DynamicList<label> ids, moving;
-        forAll(shapeOf, i)
+        const labelList& ids = ofShape[s];
+        if (ids.empty()) continue;
+        DynamicList<label> moving(ids.size());
+        for (const label i : ids)
         {
-            if (shapeOf[i] != s) continue;
-            ids.append(i);
             if (particles.moves(i)) moving.append(i);
         }
-        if (ids.empty()) continue;
         const vectorField xm(particles.x(), moving);
         const tmp<vectorField> tU(shapes[s].U(xm));
         forAll(moving, k) { particles.U()[moving[k]] = tU()[k]; }

@@ -19,9 +19,9 @@ Description
     entry bodies).  joined: all solid particles are one body; separate:
     the bodies are the connected sets of solid particles of the initial
     lattice (x0 closer than 1.5 dx), found once into particles.body().
-    Solid particles share stress only within their body (bonded); two
-    bodies touch by frictionless contact, pushing with their normal
-    tractions and never pulling,
+    Solid particles share stress only within their body
+    (sphParticles::bonded); two bodies touch by frictionless contact,
+    pushing with their normal tractions and never pulling,
 
         a_a -= sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2) grad_a W_ab,
         P_a  = max(-n.sigma_a.n, 0) = max(p_a - n.S_a.n, 0),
@@ -92,18 +92,6 @@ public:
 
         //- joined or separate
         bodiesType bodies() const { return bodies_; }
-
-        //- Do solid particles i and j share stress (same body)?
-        static bool bonded
-        (
-            const labelList& kind,
-            const labelList& body,
-            const label i,
-            const label j
-        )
-        {
-            return kind[j] == sphParticles::SOLID && body[j] == body[i];
-        }
 
         //- Find particles.body(): the body of each particle (-1: not a
         //  solid), connected sets of solid particles of x0 closer than

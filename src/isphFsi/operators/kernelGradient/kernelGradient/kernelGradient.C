@@ -15,6 +15,7 @@ License
 
 #include "kernelGradient.H"
 #include "kernelCorrection.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -35,20 +36,7 @@ Foam::autoPtr<Foam::kernelGradient> Foam::kernelGradient::New
         dict.getOrDefault<word>("gradient", "secondOrder")
     );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(gradientType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "gradient",
-            gradientType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<kernelGradient>(cstrIter()(dict));
+    return selectFrom<kernelGradient>(dict, gradientType, "gradient", dict);
 }
 
 
@@ -87,7 +75,7 @@ void Foam::kernelGradient::update
             for (label k = k0; k < k1; ++k)
             {
                 const label j = nbrs.nbr(k);
-                if (!bonded(kind, body, i, j)) continue;
+                if (!sphParticles::bonded(kind, body, i, j)) continue;
                 M += m[j]/rho[j]*(nbrs.gradW(k)*(x[j] - x[i]));
             }
             L = kernelCorrection(M, nDim);
@@ -95,7 +83,7 @@ void Foam::kernelGradient::update
         for (label k = k0; k < k1; ++k)
         {
             const label j = nbrs.nbr(k);
-            if (!bonded(kind, body, i, j)) continue;
+            if (!sphParticles::bonded(kind, body, i, j)) continue;
             psi_[k] = m[j]/rho[j]*(L & nbrs.gradW(k));
             // The pair (b, a) in b's row, for the adjoint divergence
             for (label q = nbrs.begin(j); q < nbrs.end(j); ++q)

@@ -60,7 +60,6 @@ SourceFiles
 #include "sphParticles.H"
 #include "neighbourList.H"
 #include "tensorField.H"
-#include "bodyContact.H"
 
 namespace Foam
 {
@@ -89,19 +88,6 @@ protected:
 
 
     // Protected Member Functions
-
-        //- Does particle i's gradient sum over neighbour j: a solid of the
-        //  same body (bodyContact::bonded)?
-        static bool bonded
-        (
-            const labelList& kind,
-            const labelList& body,
-            const label i,
-            const label j
-        )
-        {
-            return bodyContact::bonded(kind, body, i, j);
-        }
 
         //- Hook after the weights are built (once per update)
         virtual void weightsBuilt

@@ -72,7 +72,7 @@ void Foam::kernelGradients::secondOrderKernelGradient::weightsBuilt
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
             const label j = nbrs.nbr(k);
-            if (!bonded(kind, body, i, j)) continue;
+            if (!sphParticles::bonded(kind, body, i, j)) continue;
             const symmTensor rr(0.5*sqr(x[j] - x[i]));
             for (direction d = 0; d < 3; ++d)
             {
@@ -185,7 +185,7 @@ void Foam::kernelGradients::secondOrderKernelGradient::adjointStress
             for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
             {
                 const label j = nbrs.nbr(k);
-                if (!bonded(kind, body, i, j)) continue;
+                if (!sphParticles::bonded(kind, body, i, j)) continue;
                 sumPsi += psi_[k];
                 if (rev_[k] < 0) continue;
                 const vector& psiJI = psi_[rev_[k]];

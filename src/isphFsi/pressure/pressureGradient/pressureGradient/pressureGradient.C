@@ -14,6 +14,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pressureGradient.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -32,20 +33,10 @@ Foam::autoPtr<Foam::pressureGradient> Foam::pressureGradient::New
         pressureDict.getOrDefault<word>("gradient", "symmetric")
     );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(gradientType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            pressureDict,
-            "gradient",
-            gradientType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<pressureGradient>(cstrIter()(pressureDict));
+    return selectFrom<pressureGradient>
+    (
+        pressureDict, gradientType, "gradient", pressureDict
+    );
 }
 
 

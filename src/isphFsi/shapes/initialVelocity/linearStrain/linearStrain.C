@@ -28,14 +28,33 @@ namespace initialVelocities
 Foam::initialVelocities::linearStrain::linearStrain
 (
     const word& shape,
-    const dictionary& dict
+    const tensor& G,
+    const point& origin,
+    const vector& U
 )
 :
     initialVelocity(shape),
-    G_(dict.get<tensor>("gradient")),
-    origin_(dict.getOrDefault<point>("origin", Zero)),
-    U_(dict.getOrDefault<vector>("U", Zero))
+    G_(G),
+    origin_(origin),
+    U_(U)
 {}
+
+
+Foam::initialVelocities::linearStrain::linearStrain
+(
+    const word& shape,
+    const dictionary& dict
+)
+:
+    linearStrain
+    (
+        shape,
+        dict.get<tensor>("gradient"),
+        dict.getOrDefault<point>("origin", Zero),
+        dict.getOrDefault<vector>("U", Zero)
+    )
+{}
+
 
 Foam::tmp<Foam::vectorField> Foam::initialVelocities::linearStrain::value
 (

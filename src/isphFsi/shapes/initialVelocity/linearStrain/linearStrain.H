@@ -73,6 +73,18 @@ class linearStrain
     const point origin_;
     const vector U_;
 
+protected:
+
+    //- Construct from the field's parameters (for a derived field, e.g.
+    //  rigidRotation, which gives G)
+    linearStrain
+    (
+        const word& shape,
+        const tensor& G,
+        const point& origin,
+        const vector& U
+    );
+
 public:
 
     TypeName("linearStrain");

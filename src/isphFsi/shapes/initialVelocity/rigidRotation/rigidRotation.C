@@ -31,21 +31,14 @@ Foam::initialVelocities::rigidRotation::rigidRotation
     const dictionary& dict
 )
 :
-    initialVelocity(shape),
-    omega_(dict.get<vector>("omega")),
-    origin_(dict.getOrDefault<point>("origin", Zero)),
-    U_(dict.getOrDefault<vector>("U", Zero))
+    linearStrain
+    (
+        shape,
+        *dict.get<vector>("omega"),
+        dict.getOrDefault<point>("origin", Zero),
+        dict.getOrDefault<vector>("U", Zero)
+    )
 {}
 
-Foam::tmp<Foam::vectorField> Foam::initialVelocities::rigidRotation::value
-(
-    const vectorField& x
-) const
-{
-    tmp<vectorField> tU(new vectorField(x.size()));
-    vectorField& U = tU.ref();
-    forAll(x, i) { U[i] = U_ + (omega_ ^ (x[i] - origin_)); }
-    return tU;
-}
 
 // ************************************************************************* //

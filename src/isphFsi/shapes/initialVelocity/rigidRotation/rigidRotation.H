@@ -17,9 +17,11 @@ Class
 Description
     A rigid rotation (and translation),
 
-        u0(x) = U + omega ^ (x - origin),
+        u0(x) = U + omega ^ (x - origin) = U + G . (x - origin),
 
-    omega the angular velocity vector (in 2D along z).
+    omega the angular velocity vector (in 2D along z): the linearStrain
+    field whose gradient is the skew tensor G = *omega (G_xy = -omega_z,
+    G_xz = omega_y, G_yz = -omega_x), from which it derives.
 
 Usage
     \verbatim
@@ -42,6 +44,7 @@ Usage
 
 See also
     Foam::initialVelocity
+    Foam::initialVelocities::linearStrain
 
 SourceFiles
     rigidRotation.C
@@ -51,7 +54,7 @@ SourceFiles
 #ifndef initialVelocities_rigidRotation_H
 #define initialVelocities_rigidRotation_H
 
-#include "initialVelocity.H"
+#include "linearStrain.H"
 
 namespace Foam
 {
@@ -60,12 +63,8 @@ namespace initialVelocities
 
 class rigidRotation
 :
-    public initialVelocity
+    public linearStrain
 {
-    const vector omega_;
-    const point origin_;
-    const vector U_;
-
 public:
 
     TypeName("rigidRotation");
@@ -79,7 +78,6 @@ public:
         return joinKeys(initialVelocity::keys(), {"omega", "origin", "U"});
     }
 
-    virtual tmp<vectorField> value(const vectorField& x) const;
 };
 
 } // End namespace initialVelocities

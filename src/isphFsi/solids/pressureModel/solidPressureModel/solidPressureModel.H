@@ -120,6 +120,16 @@ public:
     virtual ~solidPressureModel() = default;
 
 
+    // Static Member Functions
+
+        //- The entries of the solidStress dictionary the models read (the
+        //  selection and projection's lambda)
+        static wordList entryKeys()
+        {
+            return wordList({"pressureModel", "ppeRelaxation"});
+        }
+
+
     // Member Functions
 
         //- Is the solids' pressure their own explicit equation of state,

@@ -14,6 +14,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "solidPressureModel.H"
+#include "dictionaryKeys.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * //
 
@@ -27,20 +28,7 @@ Foam::autoPtr<Foam::solidPressureModel> Foam::solidPressureModel::New
         dict.getOrDefault<word>("pressureModel", "equationOfState")
     );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(model);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "pressureModel",
-            model,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return autoPtr<solidPressureModel>(cstrIter()(dict));
+    return selectFrom<solidPressureModel>(dict, model, "pressureModel", dict);
 }
 
 

@@ -16,6 +16,7 @@ License
 #include "solidModel.H"
 #include "sphKernel.H"
 #include "hypoelasticSolid.H"
+#include "dictionaryKeys.H"
 
 namespace Foam
 {
@@ -63,20 +64,13 @@ Foam::autoPtr<Foam::solidModel> Foam::solidModel::New
         dict.getOrDefault<word>("configuration", "current")
     );
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(configuration);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
+    autoPtr<solidModel> model
+    (
+        selectFrom<solidModel>
         (
-            dict,
-            "configuration",
-            configuration,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    autoPtr<solidModel> model(cstrIter()(dict, materials));
+            dict, configuration, "configuration", dict, materials
+        )
+    );
     model->checkArtificialStress(dict, materials);
     return model;
 }

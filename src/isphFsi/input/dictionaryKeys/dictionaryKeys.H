@@ -69,18 +69,17 @@ void checkKeys
 //- The keys of a base and those a derived class adds
 wordList joinKeys(const wordList& base, std::initializer_list<word> more);
 
-//- Select the type typeName of a run-time selectable family Base from its
-//  dictionary table, constructed with args, and check dict's keys against
-//  the object's keys(): the one selector of the families (a miss lists
-//  the types, FatalIOErrorInLookup with 'family'; who names the object in
-//  the key check's message, e.g. "shape water")
+//- Construct the type typeName of a run-time selectable family Base from
+//  its dictionary table with args: the one lookup of the families (a miss
+//  lists the types, FatalIOErrorInLookup naming the entry 'family' of
+//  dict).  For a family whose dictionary is shared with its owner (the
+//  owner checks the keys)
 template<class Base, class... Args>
-autoPtr<Base> selectChecked
+autoPtr<Base> selectFrom
 (
     const dictionary& dict,
     const word& typeName,
     const char* family,
-    const string& who,
     Args&&... args
 )
 {
@@ -92,7 +91,26 @@ autoPtr<Base> selectChecked
             dict, family, typeName, *Base::dictionaryConstructorTablePtr_
         ) << exit(FatalIOError);
     }
-    autoPtr<Base> object(cstrIter()(std::forward<Args>(args)...));
+    return autoPtr<Base>(cstrIter()(std::forward<Args>(args)...));
+}
+
+//- selectFrom, then check dict's keys against the object's keys(): the
+//  selector of a family whose dictionary is its own (who names the object
+//  in the key check's message, e.g. "shape water")
+template<class Base, class... Args>
+autoPtr<Base> selectChecked
+(
+    const dictionary& dict,
+    const word& typeName,
+    const char* family,
+    const string& who,
+    Args&&... args
+)
+{
+    autoPtr<Base> object
+    (
+        selectFrom<Base>(dict, typeName, family, std::forward<Args>(args)...)
+    );
     checkKeys(dict, object->keys(), who + " (a " + typeName + ")");
     return object;
 }
