@@ -22,6 +22,9 @@ Two comparisons, for Tmin <= T <= Tmax (T = t sqrt(2 g / L)):
     inside the range of the experiments' slopes over the same interval,
     widened by the same spread.  A time-origin offset such as a gate
     release does not change it.  Asserted.
+
+arrival_window: the times at which the front reaches a given Z, by the
+same envelope and delay (seed case A's front at its obstacle).
 """
 import csv
 import math
@@ -53,6 +56,54 @@ def read_reference(path):
             if row and row[0] != 'source':
                 ref.setdefault(row[0], []).append((float(row[1]), float(row[2])))
     return ref
+
+
+def _first_reach(curve, Z, T0=0.0, T1=6.0, dT=1e-4):
+    """The first T in [T0, T1] at which curve(T) >= Z (None: never)."""
+    n = int(round((T1 - T0) / dT))
+    prev = None
+    for k in range(n + 1):
+        T = T0 + k * dT
+        z = curve(T)
+        if z is not None and z >= Z:
+            if prev is None:
+                return T
+            # linear between the samples
+            return T - dT + dT * (Z - prev) / (z - prev) if z > prev else T
+        prev = z
+    return None
+
+
+def arrival_window(refPath, L, g, Z, maxDelay=0.005):
+    """The accepted times [lo, hi] at which a front released at t = 0 may
+    first reach Z (from the wall behind the column), with the window's
+    derivation for the log: the envelope of the experiments widened by
+    their stated spread (as in check) reaches Z/L first at T_lo (its upper
+    edge) and last at T_hi (its lower edge); the release of the
+    experiments' columns took up to maxDelay, so an instantaneous release
+    may arrive up to maxDelay before T_lo.  lo = t(T_lo) - maxDelay,
+    hi = t(T_hi)."""
+    ref = read_reference(refPath)
+
+    def edge(T, upper):
+        refs = [v for v in (_interp(p, T) for p in ref.values()) if v is not None]
+        if len(refs) < len(ref):
+            return None  # outside the range of one of the experiments
+        return max(refs) * (1 + _spread(T)) if upper else min(refs) * (1 - _spread(T))
+
+    Tfirst = max(min(T for T, _ in p) for p in ref.values())
+    Tlast = min(max(T for T, _ in p) for p in ref.values())
+    Tlo = _first_reach(lambda T: edge(T, True), Z / L, Tfirst, Tlast)
+    Thi = _first_reach(lambda T: edge(T, False), Z / L, Tfirst, Tlast)
+    if Tlo is None or Thi is None:
+        raise ValueError('Z/L = %g is outside the experiments (T %.2f-%.2f)'
+                         % (Z / L, Tfirst, Tlast))
+    s = math.sqrt(2 * g / L)
+    why = ('the experiments\' envelope (spread %.0f-%.0f %%) reaches Z/L = %.3f at '
+           'T = %.3f-%.3f (t = %.4f-%.4f s), less a release of up to %.0f ms'
+           % (100 * _spread(Tlo), 100 * _spread(Thi), Z / L, Tlo, Thi, Tlo / s, Thi / s,
+              1e3 * maxDelay))
+    return Tlo / s - maxDelay, Thi / s, why
 
 
 def front_history(case, xmax=None):
