@@ -34,6 +34,12 @@ Foam::sphEffects::gravity::gravity
 :
     sphEffect(name, dict, materials),
     g_(dimensionedVector("g", dimAcceleration, dict).value()),
+    ramp_
+    (
+        dict.found("ramp")
+      ? Function1<scalar>::New("ramp", dict)
+      : autoPtr<Function1<scalar>>()
+    ),
     factor_(dict.getOrDefault<scalar>("deltaTFactor", 0.03))
 {}
 
@@ -41,19 +47,22 @@ void Foam::sphEffects::gravity::describe(Ostream& os) const
 {
     os  << "gravity: g = " << g_ << " m/s^2 on fluid and solid particles"
         << " (eq. 25)";
+    if (ramp_.valid()) os << ", ramped by a " << ramp_->type();
 }
 
 void Foam::sphEffects::gravity::addBodyAcceleration
 (
     const sphParticles& particles,
+    const scalar t,
     vectorField& a
 ) const
 {
+    const vector g(ramp_.valid() ? ramp_->value(t)*g_ : g_);
     const label n = particles.size();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (particles.moves(i)) a[i] += g_;
+        if (particles.moves(i)) a[i] += g;
     }
 }
 

@@ -17,9 +17,16 @@ Class
 Description
     Uniform body force, the first prediction step (seed paper eq. 25):
 
-        u* = u^n + g dt
+        u* = u^n + g(t^n) dt,   g(t) = r(t) g
 
-    on every moving particle (fluid and solid).  Time-step bound
+    on every moving particle (fluid and solid), at the start t^n of the
+    step (of each sub-step for sub-cycled solids).  r(t) = 1 unless a ramp
+    is given: any Function1 of time, e.g. OpenFOAM's quarterCosineRamp
+    (0 before start, 1 after start + duration), which lets a case start
+    from rest without the shock of gravity switched on at once (a clamped
+    solid under still water: a load applied at once overshoots to twice
+    its static deflection, one ramped over several periods of the solid
+    does not).  Time-step bound (with the full g)
 
         dt <= deltaTFactor sqrt(h / |g|).
 
@@ -28,7 +35,11 @@ Usage
     \verbatim
     effects
     {
-        gravity { g (0 -9.81 0); }
+        gravity
+        {
+            g       (0 -9.81 0);
+            ramp    { type quarterCosineRamp; start 0; duration 0.2; }
+        }
     }
     \endverbatim
 
@@ -36,6 +47,7 @@ Usage
         Property     | Description                   | Required | Default
         type         | Type name: gravity            | no       | name
         g            | acceleration [m/s^2]          | yes      |
+        ramp         | r(t), a Function1 of time [s] | no       | 1
         deltaTFactor | factor of the time-step bound | no       | 0.03
     \endtable
     (type defaults to the entry's name.)
@@ -44,6 +56,7 @@ Usage
 
 See also
     Foam::sphEffect
+    Foam::Function1Types::ramp
     doc/theory/scheme.md
 
 SourceFiles
@@ -56,6 +69,7 @@ SourceFiles
 
 #include "sphEffect.H"
 #include "dictionaryKeys.H"
+#include "Function1.H"
 
 namespace Foam
 {
@@ -67,6 +81,8 @@ class gravity
     public sphEffect
 {
     vector g_;
+    //- r(t) (none: 1)
+    autoPtr<Function1<scalar>> ramp_;
     scalar factor_;
 
 public:
@@ -86,12 +102,13 @@ public:
 
     virtual wordList keys() const
     {
-        return joinKeys(sphEffect::keys(), {"g", "deltaTFactor"});
+        return joinKeys(sphEffect::keys(), {"g", "ramp", "deltaTFactor"});
     }
 
     virtual void addBodyAcceleration
     (
         const sphParticles& particles,
+        const scalar t,
         vectorField& a
     ) const;
 

@@ -130,10 +130,12 @@ public:
     ) const
     {}
 
-    //- First prediction step: body accelerations (moving particles)
+    //- First prediction step: body accelerations (moving particles) at
+    //  time t (the start of the step or sub-step)
     virtual void addBodyAcceleration
     (
         const sphParticles& particles,
+        const scalar t,
         vectorField& a
     ) const
     {}

@@ -114,10 +114,11 @@ void Foam::sphEffectList::updateState
 void Foam::sphEffectList::addBodyAcceleration
 (
     const sphParticles& particles,
+    const scalar t,
     vectorField& a
 ) const
 {
-    forAll(*this, e) { operator[](e).addBodyAcceleration(particles, a); }
+    forAll(*this, e) { operator[](e).addBodyAcceleration(particles, t, a); }
 }
 
 

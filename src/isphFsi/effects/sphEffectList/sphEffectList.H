@@ -134,6 +134,7 @@ public:
             void addBodyAcceleration
             (
                 const sphParticles& particles,
+                const scalar t,
                 vectorField& a
             ) const;
 

@@ -36,6 +36,7 @@ void Foam::solidSubcycle::advance
 (
     sphParticles& particles,
     const vectorField& aWater,
+    const scalar t0,
     const scalar dt,
     const scalar dtSolid
 )
@@ -64,7 +65,7 @@ void Foam::solidSubcycle::advance
         nbrs_.build(x, solids_.nDim());
         effects_.updateState(solids_, nbrs_, dts, solid);
         acc_ = Zero;
-        effects_.addBodyAcceleration(solids_, acc_);
+        effects_.addBodyAcceleration(solids_, t0 + k*dts, acc_);
         effects_.addAcceleration(solids_, nbrs_, U, acc_, solid);
         #pragma omp parallel for schedule(static)
         for (label s = 0; s < ns; ++s)

@@ -94,12 +94,14 @@ public:
         return materials_.ownPressure(particles, i);
     }
 
-    //- Advance the solids of particles over dt in sub-steps of at most
-    //  dtSolid, with the water's acceleration aWater (whole-cloud field)
+    //- Advance the solids of particles from t0 over dt in sub-steps of
+    //  at most dtSolid, with the water's acceleration aWater (whole-cloud
+    //  field)
     void advance
     (
         sphParticles& particles,
         const vectorField& aWater,
+        const scalar t0,
         const scalar dt,
         const scalar dtSolid
     );

@@ -178,7 +178,12 @@ bool Foam::isphProjection::inStep
 }
 
 
-void Foam::isphProjection::predict(sphParticles& particles, const scalar dt)
+void Foam::isphProjection::predict
+(
+    sphParticles& particles,
+    const scalar t0,
+    const scalar dt
+)
 {
     const label n = particles.size();
     vectorField& x = particles.x();
@@ -188,9 +193,9 @@ void Foam::isphProjection::predict(sphParticles& particles, const scalar dt)
     // 0. The particles' own state at x^n (the solid's deviatoric stress)
     effects_.updateState(particles, nbrs_, dt, fluid);
 
-    // 1. Body force (eq. 25)
+    // 1. Body force at t^n (eq. 25)
     acc_ = Zero;
-    effects_.addBodyAcceleration(particles, acc_);
+    effects_.addBodyAcceleration(particles, t0, acc_);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -278,7 +283,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     t0 = clock::now();
 
     // 1-2. Prediction at x^n
-    predict(particles, dt);
+    predict(particles, t - dt, dt);
     // The boundary conditions' prescribed x* and velocity at t^{n+1}
     boundaries_.prescribeIntermediate(particles, t);
     profile_.rest += since(t0);
@@ -306,7 +311,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     if (subcycle_.valid())
     {
         const clock::time_point ts = clock::now();
-        subcycle_->advance(particles, aWater_, dt, dtSolid_);
+        subcycle_->advance(particles, aWater_, t - dt, dt, dtSolid_);
         profile_.solid += since(ts);
     }
     // The boundary conditions have the last word on the positions

@@ -168,7 +168,12 @@ class isphProjection
 
         //- Prediction (eqs. 25-29): the effects' state, body and
         //  neighbour accelerations, the intermediate velocity and position
-        void predict(sphParticles& particles, const scalar dt);
+        void predict
+        (
+            sphParticles& particles,
+            const scalar t0,
+            const scalar dt
+        );
 
         //- Correction (eqs. 33-34): the pressure gradient of the solved
         //  pressure, then the effects' velocity corrections

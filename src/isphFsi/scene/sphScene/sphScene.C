@@ -89,6 +89,7 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
     guard_()
 {
     checkRun();
+    addOptionalSections();
     readKernel();
     logMaterials();
     buildModels();
@@ -134,6 +135,14 @@ void Foam::sphScene::checkRun() const
     {
         FatalErrorInFunction
             << "1D cases are not supported" << exit(FatalError);
+    }
+}
+
+void Foam::sphScene::addOptionalSections()
+{
+    for (const char* s : {"pressure", "timeControl"})
+    {
+        if (!dict_.found(s)) dict_.add(s, dictionary());
     }
 }
 

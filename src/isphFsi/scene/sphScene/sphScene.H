@@ -110,6 +110,10 @@ class sphScene
         //- Refuse a parallel run and a mesh of unsupported dimension
         void checkRun() const;
 
+        //- Add the sections of sphProperties whose entries all have
+        //  defaults (pressure, timeControl) where the case leaves them out
+        void addOptionalSections();
+
         //- Build the kernel of the kernel sub-dictionary; log the scene
         //  and the kernel
         void readKernel();
