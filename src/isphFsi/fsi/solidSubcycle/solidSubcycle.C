@@ -18,13 +18,11 @@ License
 Foam::solidSubcycle::solidSubcycle
 (
     const sphKernel& kernel,
-    const sphMaterialList& materials,
     const sphEffectList& effects,
     const label nDim,
     const scalar dx
 )
 :
-    materials_(materials),
     effects_(effects),
     solids_(nDim, dx),
     nbrs_(kernel),
@@ -58,6 +56,7 @@ void Foam::solidSubcycle::advance
     vectorField& x = solids_.x();
     vectorField& U = solids_.U();
     acc_.setSize(ns);
+    const bool loaded = aWater.size() == particles.size();
     const sphEffectList::stepKind solid = sphEffectList::stepKind::solid;
     for (label k = 0; k < nSubSteps_; ++k)
     {
@@ -70,7 +69,8 @@ void Foam::solidSubcycle::advance
         #pragma omp parallel for schedule(static)
         for (label s = 0; s < ns; ++s)
         {
-            if (solids_.moves(s)) U[s] += dts*(acc_[s] + aWater[map_[s]]);
+            if (!solids_.moves(s)) continue;
+            U[s] += dts*(loaded ? acc_[s] + aWater[map_[s]] : acc_[s]);
         }
         // Advection velocity (eq. 35, XSPH of the solids) and position
         // (eq. 36), as in the fluid step

@@ -15,24 +15,38 @@ Class
     Foam::solidSubcycle
 
 Description
-    Advances the solids with their own equation of state (hypoelastic,
-    pressureModel equationOfState) over one fluid step in sub-steps of the
-    solid's explicit bound, so that the pressure Poisson equation is solved
-    at the water's time step, not at the solid's wave speed (issue 3).
-    In the fluid step such solids are the water's moving boundary at x^n
-    with u^n; the step leaves them in place and hands over the water's
-    force on each of them, a_w (the pressure gradient over its water
-    neighbours, with the boundary pressure of the PPE).  Then, in N =
+    Advances the solids over one fluid step in sub-steps of the solid's
+    explicit bound, so that the pressure Poisson equation is solved at the
+    water's time step, not at the solid's wave speed (issue 3).  In N =
     ceil(dt / dt_s) sub-steps of dt / N, on the solids alone (their own
     neighbour list):
         effects' state update (Jaumann-rate stress, explicit pressure)
         u  += dt_s (body + neighbour accelerations + a_w)
         x   = x^k + dt_s/2 (u^{k+1} + u^k)
     the same update as the full step gives a solid (eqs. 25-29, 36; the
-    advection velocity and position are the step's own, sphAdvection), with
-    the water's load held over the fluid step (explicit, staggered
-    coupling).  Only moving solid particles change; clamped ones keep
-    their place but update their stress.
+    advection velocity and position are the step's own, sphAdvection).
+    Only moving solid particles change; clamped ones keep their place but
+    update their stress.  Two couplings call it (isphProjection):
+        staggered (pressureModel equationOfState): the solids, with their
+            own explicit pressure, are the water's moving boundary at x^n
+            with u^n; the step hands over the water's force on each of
+            them, a_w (the pressure gradient over its water neighbours,
+            with the boundary pressure of the PPE), held over the sub-steps
+            after the fluid step (explicit coupling);
+        one pressure equation (pressureModel projection): the sub-steps run
+            before the pressure equation, with a_w = 0 and the deviatoric
+            stress only; the solids' u* and x* then enter the one PPE of
+            water and solid, which gives both their pressure correction
+            (implicit in the pressure: the water's added mass is in the
+            solve; Fernandez, Gerbeau & Grandmont 2007).
+
+    References:
+    \verbatim
+        Fernandez, M. A., Gerbeau, J.-F., Grandmont, C. (2007). A
+            projection semi-implicit scheme for the coupling of an elastic
+            structure with an incompressible fluid. International Journal
+            for Numerical Methods in Engineering 69, 794-821.
+    \endverbatim
 
 SourceFiles
     solidSubcycle.C
@@ -43,7 +57,6 @@ SourceFiles
 #define solidSubcycle_H
 
 #include "sphParticles.H"
-#include "sphMaterialList.H"
 #include "sphEffectList.H"
 #include "neighbourList.H"
 #include "sphAdvection.H"
@@ -56,7 +69,6 @@ class sphKernel;
 
 class solidSubcycle
 {
-    const sphMaterialList& materials_;
     const sphEffectList& effects_;
 
     //- The solids alone, and the index of each in the whole cloud
@@ -79,7 +91,6 @@ public:
     solidSubcycle
     (
         const sphKernel& kernel,
-        const sphMaterialList& materials,
         const sphEffectList& effects,
         const label nDim,
         const scalar dx
@@ -91,12 +102,12 @@ public:
     //- Is particle i one that this class advances?
     bool advances(const sphParticles& particles, const label i) const
     {
-        return materials_.ownPressure(particles, i);
+        return particles.kind()[i] == sphParticles::SOLID;
     }
 
     //- Advance the solids of particles from t0 over dt in sub-steps of
     //  at most dtSolid, with the water's acceleration aWater (whole-cloud
-    //  field)
+    //  field; empty: none, the one pressure equation's coupling)
     void advance
     (
         sphParticles& particles,

@@ -76,6 +76,7 @@ Foam::pressurePoisson::pressurePoisson
     ),
     surfaceOffset_(dict.getOrDefault<scalar>("freeSurfaceOffset", 0)),
     terms_(),
+    solidRows_(false),
     assemblyTime_(0),
     solveTime_(0),
     lastSolveTime_(0),
@@ -149,11 +150,13 @@ void Foam::pressurePoisson::classify
     // not push them.  The others are pushed unless fixed
     boundary_.setSize(n);
     pushed_.setSize(n);
+    solidRows_ = false;
     for (label i = 0; i < n; ++i)
     {
         boundary_[i] =
             kind[i] == sphParticles::WALL || materials.ownPressure(particles, i);
         pushed_[i] = !boundary_[i] && particles.moves(i);
+        solidRows_ = solidRows_ || (kind[i] == sphParticles::SOLID && !boundary_[i]);
     }
 
     // Divergence of position, intermediate density (eq. 30), free surface
@@ -188,10 +191,16 @@ void Foam::pressurePoisson::classify
         // towards each other that the velocity divergence cannot see
         rhoStar_[i] =
             rho[i]*(1 + dt*drho) + alpha_*max(rhoSum - rho[i], 0.0);
-        // Dry surfaces of solids too (pressureModel projection; see
-        // doc/developer/classNotes/hypoelasticSolid.md for its cost)
+        // (a solid of pressureModel projection is marked, as the surface
+        // state written with the cloud, but needs no condition: its rows
+        // are the step's own equation of state, solidPressureRows)
         freeSurface_[i] = !boundary_[i] && divR < threshold_;
-        row_.set(i, freeSurface_[i] ? ppeRows::role::known : ppeRows::role::unknown);
+        row_.set
+        (
+            i,
+            freeSurface_[i] && kind[i] != sphParticles::SOLID
+          ? ppeRows::role::known : ppeRows::role::unknown
+        );
     }
 
     classifyBoundaryRows(particles, nbrs);
@@ -250,7 +259,15 @@ void Foam::pressurePoisson::markAirSurface
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (boundary_[i] || freeSurface_[i]) continue;
+        // (a solid's surface needs no condition: solidPressureRows)
+        if
+        (
+            boundary_[i] || freeSurface_[i]
+         || particles.kind()[i] == sphParticles::SOLID
+        )
+        {
+            continue;
+        }
         scalar divR = 0;
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
@@ -295,6 +312,12 @@ void Foam::pressurePoisson::assembleSystem
         pushed_, &slot_
     );
     forAll(terms_, t) { terms_[t].add(particles, nbrs, p, sys_); }
+    // The solids' rows: the step's own equation, replacing eq. 32's and
+    // the terms' entries (slot_ is stale for the rest of this assembly)
+    if (solidRows_)
+    {
+        solidRowsOp_.assemble(particles, materials.lambda(), nbrs, sys_);
+    }
 
     x_.setSize(nRows);
     #pragma omp parallel for schedule(static)
@@ -455,7 +478,10 @@ const Foam::ppeSolverPerformance& Foam::pressurePoisson::solve
     bool changed = true;
     for (label pass = 0; ; ++pass)
     {
-        if (changed) assembleSystem(particles, materials, nbrs, p, dt, pass);
+        if (changed)
+        {
+            assembleSystem(particles, materials, nbrs, p, dt, pass);
+        }
         t1 = clock::now();
         assemblyTime_ += std::chrono::duration<double>(t1 - t0).count();
         checkSymmetric();

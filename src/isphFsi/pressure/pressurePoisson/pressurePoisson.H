@@ -131,6 +131,7 @@ SourceFiles
 #include "sphMaterialList.H"
 #include "ppeRows.H"
 #include "ppeTerm.H"
+#include "solidPressureRows.H"
 #include "PtrList.H"
 #include "Enum.H"
 
@@ -172,6 +173,10 @@ private:
     boolList boundary_;
     //- Particles the pressure correction moves
     boolList pushed_;
+    //- Are solids' rows unknowns of the equation (no own pressure)?
+    bool solidRows_;
+    //- Their rows, consistent with the step's correction
+    solidPressureRows solidRowsOp_;
     //- The water's pressure at boundary solid particles
     scalarField pBoundary_;
     boolList wasDry_;

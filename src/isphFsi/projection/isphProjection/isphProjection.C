@@ -59,12 +59,13 @@ Foam::isphProjection::isphProjection
         sphDict.subDict("pressure"), nDim,
         gradient_->newPPETerm(sphDict.subDict("pressure"))
     ),
+    onePPE_(false),
     dtSolid_(GREAT)
 {
     checkInput(sphDict);
     if
     (
-        materials.explicitPressure().found(true)
+        materials.hasKind(sphParticles::SOLID)
      && sphDict.subDict("timeControl").getOrDefault<bool>
         (
             "solidSubcycling", true
@@ -75,13 +76,27 @@ Foam::isphProjection::isphProjection
         (
             new solidSubcycle
             (
-                kernel, materials, effects, nDim,
+                kernel, effects, nDim,
                 sphDict.get<scalar>("particleSpacing")
             )
         );
+        onePPE_ = !materials.explicitPressure().found(true);
+        if (onePPE_ && gradient_->type() != "symmetric")
+        {
+            FatalIOErrorInFunction(sphDict.subDict("pressure"))
+                << "pressureModel projection (the one pressure equation of"
+                << " water and solid) takes the symmetric pressure gradient"
+                << " of eq. 33, not " << gradient_->type()
+                << exit(FatalIOError);
+        }
         effects.setSubcycled(true);
         Info<< "Solids advanced in sub-steps of their own time-step bound"
-            << " within each fluid step (timeControl solidSubcycling)";
+            << " within each fluid step (timeControl solidSubcycling), "
+            << (
+                   onePPE_
+                 ? "before the one pressure equation of water and solid"
+                 : "after the fluid step, under the water's force of it"
+               );
         if (maxSolidSubSteps_ > 0)
         {
             Info<< ", at most " << maxSolidSubSteps_ << " per step"
@@ -230,13 +245,28 @@ void Foam::isphProjection::correct(sphParticles& particles, const scalar dt)
     (
         particles, materials_, nbrs_, ppe_, particles.p(), aPressure_
     );
-    if (subcycle_.valid()) { aWater_.setSize(n); aWater_ = Zero; }
+    // Staggered: the water's force on the sub-cycled solids, handed over.
+    // One pressure equation: the solids ran their sub-steps under the last
+    // step's pressure force aWater_ (evolve sized it): the increment now
+    const bool handOver = subcycle_.valid() && !onePPE_;
+    if (handOver) { aWater_.setSize(n); aWater_ = Zero; }
+    vectorField& x = particles.x();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         if (!particles.moves(i)) continue;
         if (inStep(particles, i)) U[i] += dt*aPressure_[i];
-        else aWater_[i] = aPressure_[i];
+        else if (handOver) aWater_[i] = aPressure_[i];
+        else
+        {
+            // A solid of the one pressure equation, sub-cycled to u*, x*
+            // under the last force: the increment, with the trapezoidal
+            // rule's displacement (eq. 36) of it
+            const vector da = aPressure_[i] - aWater_[i];
+            U[i] += dt*da;
+            x[i] += (0.5*dt*dt)*da;
+            aWater_[i] = aPressure_[i];
+        }
     }
 
     // Velocity corrections of the effects (particle collisions)
@@ -288,14 +318,42 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     boundaries_.prescribeIntermediate(particles, t);
     profile_.rest += since(t0);
 
+    // The solids of the one pressure equation to u*, x* (deviatoric
+    // stress, body and neighbour forces over the step's sub-steps)
+    if (onePPE_)
+    {
+        const clock::time_point ts = clock::now();
+        if (aWater_.size() != particles.size())
+        {
+            aWater_.setSize(particles.size());
+            aWater_ = Zero;
+        }
+        subcycle_->advance(particles, aWater_, t - dt, dt, dtSolid_);
+        profile_.solid += since(ts);
+    }
+
     // 3. Correction at the intermediate positions
     t0 = clock::now();
     nbrs_.build(x, nDim);
     profile_.neighbours += since(t0);
 
+    // The solids of the one pressure equation enter it with the velocity
+    // their sub-steps would have had without the last pressure force
+    // (the equation gives the whole of it; the correction then adds the
+    // increment)
+    const vectorField* Uppe = &particles.U();
+    if (onePPE_)
+    {
+        Uppe_ = particles.U();
+        forAll(Uppe_, i)
+        {
+            if (!inStep(particles, i)) Uppe_[i] -= dt*aWater_[i];
+        }
+        Uppe = &Uppe_;
+    }
     const ppeSolverPerformance& perf = ppe_.solve
     (
-        particles, materials_, nbrs_, particles.U(), dt, particles.p()
+        particles, materials_, nbrs_, *Uppe, dt, particles.p()
     );
     profile_.assembly = ppe_.assemblyTime();
     profile_.solve = ppe_.solveTime();
@@ -308,7 +366,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     advect(particles, dt);
 
     // The solids over the step, under the water's force of this step
-    if (subcycle_.valid())
+    if (subcycle_.valid() && !onePPE_)
     {
         const clock::time_point ts = clock::now();
         subcycle_->advance(particles, aWater_, t - dt, dt, dtSolid_);

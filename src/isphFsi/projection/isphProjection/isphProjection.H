@@ -63,11 +63,14 @@ Description
     its hooks set the state at t^n before the step, at t^{n+1} before the
     neighbours of x* (so the pressure equation sees the wall's velocity),
     and constrain the velocity after the correction and the positions at
-    the end.  Solids with their own
-    equation of state are advanced by solidSubcycle in sub-steps of their
-    wave-speed bound after the fluid step, with the water's force of the
-    step (timeControl { solidSubcycling false; } puts them in the step, at
-    the solid's bound).  The neighbour list is built
+    the end.  Solids are advanced
+    by solidSubcycle in sub-steps of their wave-speed bound: with their
+    own equation of state (pressureModel equationOfState) after the fluid
+    step, with the water's force of the step (staggered); with the one
+    pressure equation (pressureModel projection) before it, to u* and x*
+    under their deviatoric stress, after which the solve's pressure
+    corrects water and solid alike (timeControl { solidSubcycling false; }
+    puts them in the step, at the solid's bound).  The neighbour list is built
     at x^n and again at x*.  The time step is the smallest of the advection
     bound CFL h / max|u|, each effect's own bound, maxDeltaT and, with
     timeControl { maxSolidSubSteps N; }, N sub-steps of the solid's bound;
@@ -137,10 +140,14 @@ class isphProjection
     autoPtr<pressureGradient> gradient_;
     pressurePoisson ppe_;
 
-    //- Sub-steps of the solids with their own equation of state (option
-    //  timeControl { solidSubcycling true; }, default on when the scene
-    //  has such a solid), and the solid's time-step bound
+    //- Sub-steps of the solids (option timeControl { solidSubcycling
+    //  true; }, default on when the scene has a solid), and the solid's
+    //  time-step bound
     autoPtr<solidSubcycle> subcycle_;
+    //- The solids' pressure an unknown of the one pressure equation
+    //  (pressureModel projection): sub-cycled before it, corrected by it;
+    //  else (equationOfState) sub-cycled after it under its force
+    bool onePPE_;
     mutable scalar dtSolid_;
     //- The water's acceleration of each sub-cycled solid particle
     vectorField aWater_;
@@ -153,6 +160,9 @@ class isphProjection
     vectorField acc_;
     //- The pressure's acceleration
     vectorField aPressure_;
+    //- The velocity the one pressure equation sees (its solids without
+    //  the last pressure force)
+    vectorField Uppe_;
 
     sphProfile profile_;
 

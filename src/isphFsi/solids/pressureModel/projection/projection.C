@@ -49,7 +49,7 @@ void Foam::solidPressureModels::projection::describe(Ostream& os) const
 {
     os  << "projection: the solid's rows unknowns of the pressure Poisson"
         << " equation (eqs. 31-32) with the implicit equation of state"
-        << " p_a/(K dt^2), p = 0 on its free surface";
+        << " p_a/(K dt^2), traction-free on its free surface (p = n.S.n)";
     if (lambda_ != 1) os << ", ppeRelaxation " << lambda_;
 }
 

@@ -15,20 +15,26 @@ Class
     Foam::solidPressureModels::projection
 
 Description
-    The solids' pressure solved for with the water's in the pressure
-    Poisson equation (seed paper eqs. 31-32): the solid's rows are
-    unknowns, relaxed by lambda (eq. 32, on the solids' rows only; the
+    The solids' pressure solved for with the water's in one pressure
+    Poisson equation (seed paper step 3, eqs. 31-32): the solid's rows
+    are unknowns, relaxed by lambda (eq. 32, on the solids' rows only; the
     seed paper uses lambda = 1.1 on its slender solids), with the bulk
-    modulus K as an implicit equation of state dp/dt = -K div u,
+    modulus K as an implicit equation of state dp/dt = -K div u, each row
+    the step's own equation (Foam::solidPressureRows),
 
-        sum_b F_ab (lambda p_a - p_b) + p_a/(K dt^2)
-            = (rho*_a - rho0_a)/(rho0_a dt^2) + p_a^n/(K dt^2)
+        m_a div(a(p))_a + m_a p_a/(K dt^2)     (lambda on its diagonal)
+            = m_a (rho*_a - rho0_a)/(rho0_a dt^2) + m_a p_a^n/(K dt^2)
 
-    (rows scaled by m_a; K infinite for nu = 0.5: held at rho0), and its
-    free surface held at p = 0.  On a thin plate p = 0 on both faces
-    drags the whole pressure to about 0, so the volumetric stress of
-    bending is lost (the oscillating plate's period comes out more than
-    twice too long; doc/developer/classNotes/hypoelasticSolid.md).
+    (a(p) eq. 33's symmetric gradient, div eq. 30's; K infinite for nu =
+    0.5: held at rho0), no condition on the solid's free surface.  The
+    solids are sub-cycled before the equation (Foam::solidSubcycle) and
+    corrected by it with the water.  Not the default: it holds a light
+    plate under water that the staggered coupling of equationOfState
+    loses, but a plate under water deflects 2.4-2.7 times as much as beam theory gives and
+    the dry plate's period is 4.8 % longer (H/4, at the solid's time
+    step; more with sub-cycling): doc/theory/fsiCoupling.md.  Needs the
+    symmetric pressure gradient (refused otherwise) and a solver for
+    unsymmetric matrices (hypre BiCGSTAB or GMRES, BiCGSTAB).
 
 Usage
     In the solidStress dictionary:
