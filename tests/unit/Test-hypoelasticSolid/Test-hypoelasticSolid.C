@@ -37,7 +37,10 @@ Description
         rate at the plate's free surfaces errs at least 4 times less than
         with corrected weights (exact in the interior with both);
       - clamp mirror: a linear field vanishing on the clamp face
-        gets its exact strain rate beside the face; clamp zero does not.
+        gets its exact strain rate beside the face; clamp zero does not;
+      - the elastic constants: E and nu from each of the six pairs of E,
+        nu, K, G (1e-12), and three consistent ones accepted (too few or
+        disagreeing ones are badInput rows).
 
 \*---------------------------------------------------------------------------*/
 
@@ -611,6 +614,44 @@ int main(int argc, char *argv[])
                     "stress pushes the facing column apart (summed change of "
                     "a_x %.3g m/s^2, of %.3g)", pushX, scale));
         }
+    }
+
+    // Any two of E, nu, K, G (issue 19): E = 4e7, nu = 0.3 from each pair,
+    // a consistent third accepted
+    {
+        const scalar E = 4e7, nu = 0.3;
+        const scalar K = E/(3*(1 - 2*nu)), Gs = E/(2*(1 + nu));
+        const wordList names({"E", "nu", "K", "G"});
+        const scalarList vals({E, nu, K, Gs});
+        scalar worst = 0;
+        label nPairs = 0;
+        for (label a = 0; a < 4; ++a)
+        for (label b = a + 1; b < 4; ++b)
+        {
+            dictionary d;
+            d.add(names[a], vals[a]);
+            d.add(names[b], vals[b]);
+            const Pair<scalar> en =
+                sphMaterials::hypoelasticSolid::elasticConstants("plate", d);
+            worst = max(worst, max(mag(en.first() - E)/E, mag(en.second() - nu)/nu));
+            ++nPairs;
+        }
+        check
+        (
+            nPairs == 6 && worst < 1e-12,
+            fmt("E and nu from each of the 6 pairs of E, nu, K, G (worst relative %.2g)", worst)
+        );
+        dictionary d3;
+        d3.add("E", E);
+        d3.add("K", K);
+        d3.add("G", Gs);
+        const Pair<scalar> en3 =
+            sphMaterials::hypoelasticSolid::elasticConstants("plate", d3);
+        check
+        (
+            mag(en3.second() - nu) < 1e-12,
+            "three consistent constants (E, K, G) are accepted"
+        );
     }
 
     return finish("Test-hypoelasticSolid");

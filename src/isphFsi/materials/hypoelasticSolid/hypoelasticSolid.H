@@ -53,12 +53,16 @@ Usage
         Property         | Description            | Required | Default
         type             | Type: hypoelasticSolid | yes      |
         rho              | density [kg/m^3]       | yes      |
-        E                | Young's modulus [Pa]   | yes      |
-        nu               | Poisson's ratio        | yes      |
+        E                | Young's modulus [Pa]   | two of   |
+        nu               | Poisson's ratio        | E, nu,   |
+        K                | bulk modulus [Pa]      | K, G     |
+        G                | shear modulus [Pa]     |          |
         artificialStress | see below              | no       | on
         mu               | viscosity [Pa s]       | no       | 0
     \endtable
-    E > 0; 0 <= nu <= 0.5, nu = 0.5 (incompressible) only with
+    Any two of E, nu, K, G (more must agree with the first two, in that
+    order, to 1e-6; E = 9 K G/(3 K + G), nu = (3 K - 2 G)/(2 (3 K + G))).
+    E, K, G > 0; 0 <= nu <= 0.5, nu = 0.5 (incompressible) only with
     solidStress { pressureModel projection; }.  artificialStress {
     epsilon; n; } (0 <= epsilon < 1, n > 0) defaults to epsilon 0.3, n 4;
     it is refused with solidStress { configuration reference; }.  The
@@ -92,6 +96,7 @@ SourceFiles
 #include "dictionaryKeys.H"
 #include "tensor.H"
 #include "symmTensor.H"
+#include "Pair.H"
 
 namespace Foam
 {
@@ -111,6 +116,15 @@ class hypoelasticSolid
 public:
 
     TypeName("hypoelasticSolid");
+
+    //- E and nu of the material's dictionary from any two of E, nu, K, G
+    //  (FatalIOError naming the material if fewer are given, if one is
+    //  not positive, or if a third disagrees)
+    static Pair<scalar> elasticConstants
+    (
+        const word& name,
+        const dictionary& dict
+    );
 
     hypoelasticSolid(const word& name, const dictionary& dict);
 
@@ -156,7 +170,10 @@ public:
 
     virtual wordList keys() const
     {
-        return joinKeys(sphMaterial::keys(), {"E", "nu", "artificialStress"});
+        return joinKeys
+        (
+            sphMaterial::keys(), {"E", "nu", "K", "G", "artificialStress"}
+        );
     }
 };
 
