@@ -34,11 +34,12 @@ Description
             with the boundary pressure of the PPE), held over the sub-steps
             after the fluid step (explicit coupling);
         one pressure equation (pressureModel projection): the sub-steps run
-            before the pressure equation, with a_w = 0 and the deviatoric
-            stress only; the solids' u* and x* then enter the one PPE of
-            water and solid, which gives both their pressure correction
-            (implicit in the pressure: the water's added mass is in the
-            solve; Fernandez, Gerbeau & Grandmont 2007).
+            before the pressure equation, with the deviatoric stress and,
+            as a_w, the last step's whole pressure force held; the solids'
+            u* and x* then enter the one PPE of water and solid, and the
+            correction adds the increment of the pressure force (implicit
+            in the pressure: the water's added mass is in the solve;
+            Fernandez, Gerbeau & Grandmont 2007).
 
     References:
     \verbatim
