@@ -89,19 +89,7 @@ void Foam::sphBoundaries::movingWall::checkSelection
     const sphParticles& particles
 ) const
 {
-    for (const label i : ids_)
-    {
-        if (particles.kind()[i] != sphParticles::WALL)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Boundary condition " << name_ << " (movingWall) acts on "
-                << target().c_str() << ", which holds particles that are "
-                << "not walls (material "
-                << materials_[particles.material()[i]].name()
-                << "): a movingWall moves wall particles only"
-                << exit(FatalIOError);
-        }
-    }
+    requireWalls(particles, "moves wall particles only");
 }
 
 void Foam::sphBoundaries::movingWall::describe(Ostream& os) const

@@ -92,6 +92,27 @@ Foam::autoPtr<Foam::sphBoundary> Foam::sphBoundary::New
     );
 }
 
+void Foam::sphBoundary::requireWalls
+(
+    const sphParticles& particles,
+    const char* what
+) const
+{
+    for (const label i : ids_)
+    {
+        if (particles.kind()[i] != sphParticles::WALL)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Boundary condition " << name_ << " (" << type()
+                << ") acts on " << target().c_str() << ", which holds"
+                << " particles that are not walls (material "
+                << materials_[particles.material()[i]].name()
+                << "): a " << type() << " " << what
+                << exit(FatalIOError);
+        }
+    }
+}
+
 Foam::string Foam::sphBoundary::target() const
 {
     return

@@ -111,6 +111,17 @@ protected:
         labelList ids_;
 
 
+    // Protected Member Functions
+
+        //- Refuse a selection with particles that are not walls (kind
+        //  WALL); what: what the condition does, for the message
+        void requireWalls
+        (
+            const sphParticles& particles,
+            const char* what
+        ) const;
+
+
 public:
 
     //- Runtime type information
@@ -169,6 +180,12 @@ public:
 
         //- The particles acted on
         const labelList& ids() const { return ids_; }
+
+        //- The material acted on (-1: a shape)
+        label material() const { return material_; }
+
+        //- The shape acted on (empty: a material)
+        const word& shape() const { return shape_; }
 
         //- What it acts on, for the log: "shape piston" or "material walls"
         string target() const;

@@ -43,9 +43,42 @@ Foam::sphBoundaryList::sphBoundaryList
             )
         );
     }
+    addWalls(geometryDict, materials);
     if (empty())
     {
         Info<< "Boundary conditions: none" << nl;
+    }
+}
+
+void Foam::sphBoundaryList::addWalls
+(
+    const dictionary& geometryDict,
+    const sphMaterialList& materials
+)
+{
+    // The materials a condition of type wall already holds
+    labelHashSet held;
+    forAll(*this, i)
+    {
+        const sphBoundary& bc = operator[](i);
+        if (bc.type() != "wall") continue;
+        if (bc.material() >= 0) held.insert(bc.material());
+        else
+        {
+            const dictionary& shape = geometryDict.subDict(bc.shape());
+            held.insert(materials.index(shape.get<word>("material"), shape));
+        }
+    }
+    for (label m = 0; m < materials.size(); ++m)
+    {
+        if (held.found(m) || materials.kind()[m] != sphParticles::WALL) continue;
+        dictionary d;
+        d.add("type", word("wall"));
+        d.add("material", materials[m].name());
+        append
+        (
+            sphBoundary::New(materials[m].name(), d, geometryDict, materials)
+        );
     }
 }
 

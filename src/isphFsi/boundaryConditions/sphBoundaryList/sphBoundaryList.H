@@ -17,8 +17,10 @@ Class
 Description
     The boundary conditions of a scene, owned in one list, each hook of the
     step called once per condition in the list's order (the order of the
-    'boundaryConditions' sub-dictionary of sphProperties).  No sub-dictionary
-    means no condition, and the step is unchanged.  The hooks of one step
+    'boundaryConditions' sub-dictionary of sphProperties), then a wall
+    condition (Foam::sphBoundaries::wall, named after the material) for
+    each rigidWall material that no condition of type wall holds: every
+    wall keeps the water out by default.  The hooks of one step
     from t^n to t^{n+1}, in the order isphProjection calls them, beside the
     effects' (Foam::sphEffectList):
 
@@ -67,6 +69,16 @@ class sphBoundaryList
 :
     public PtrList<sphBoundary>
 {
+    // Private Member Functions
+
+        //- A wall condition (named after the material) for each rigidWall
+        //  material that no condition of type wall holds
+        void addWalls
+        (
+            const dictionary& geometryDict,
+            const sphMaterialList& materials
+        );
+
 public:
 
     // Constructors
