@@ -146,3 +146,50 @@ def pairs_within(x, r):
                 if d < nearest[i]:
                     nearest[i] = d
     return nearest
+
+
+def spacing(case):
+    """The particle spacing of a case: constant/testSettings' if it sets
+    one (a short run), else constant/sphProperties'."""
+    for name in ('testSettings', 'sphProperties'):
+        path = os.path.join(case, 'constant', name)
+        if os.path.isfile(path):
+            m = re.search(r'^\s*particleSpacing\s+([-+0-9.eE]+)\s*;',
+                          _body(open(path).read()), re.M)
+            if m:
+                return float(m.group(1))
+    raise ValueError('no particleSpacing in ' + case)
+
+
+def face_gaps(case, planes):
+    """Per written time after the first, the smallest distance of a fluid
+    particle's centre (kind 0) to the planes, each a (point, unit normal
+    into the water) pair: [(time, gap)]."""
+    out = []
+    for t in times(case)[1:]:
+        c = Cloud(case, t)
+        if not c.has('kind'):
+            continue
+        gaps = [min(sum((p[k] - q[k]) * n[k] for k in range(3)) for q, n in planes)
+                for p, k in zip(c.x, c.kind) if int(k) == 0]
+        if gaps:
+            out.append((c.time, min(gaps)))
+    return out
+
+
+def check_faces(case, planes, least=0.5, tol=1e-3):
+    """The wall condition's gate: no water centre closer than least dx to a
+    face (a water particle's volume reaches half a spacing from its centre,
+    so 0.5 dx is where it touches the face) at any written time, to tol dx
+    of the written positions' and the lattice's rounding.  Prints the
+    smallest gap; returns whether it holds."""
+    dx = spacing(case)
+    gaps = face_gaps(case, planes)
+    if not gaps:
+        print('ERROR no written cloud with a kind field in', case)
+        return False
+    t, g = min(gaps, key=lambda tg: tg[1])
+    ok = g >= (least - tol) * dx
+    print('  smallest distance of a water centre to a wall face: %.4f dx at'
+          ' t = %g (at least %g dx) %s' % (g / dx, t, least, '' if ok else 'MISS'))
+    return ok

@@ -142,7 +142,7 @@ int main(int argc, char *argv[])
         const scalar t = 0.6;
         vectorField U(P.size(), Zero), x(P.x());
         wall.constrainVelocity(P, nbrs, t, U);
-        wall.constrainPositions(P, nbrs, t, x);
+        wall.constrainPositions(P, nbrs, t, x, U);
         const label i = wall.ids()[0];
         check(mag(U[i].x() - A*omega*std::cos(omega*t)) < 1e-8*A*omega
            && mag(x[i].x() - P.x0()[i].x() - A*std::sin(omega*t)) < 1e-15,
@@ -159,7 +159,11 @@ int main(int argc, char *argv[])
             " ((0 (0 0 0)) (1 (0.01 0.02 0)) (2 (0.01 0.02 0)));"
         )());
         sphBoundaryList list(dictionary(), geometry, materials);
-        check(list.empty(), "an empty boundaryConditions: no condition");
+        check
+        (
+            list.size() == 1 && list[0].type() == "wall",
+            "an empty boundaryConditions: the walls' default wall condition only"
+        );
         dictionary bcs;
         bcs.add("paddle", tDict);
         sphBoundaryList list2(bcs, geometry, materials);

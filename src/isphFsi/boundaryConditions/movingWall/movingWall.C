@@ -116,7 +116,8 @@ void Foam::sphBoundaries::movingWall::constrainPositions
     const sphParticles& particles,
     const neighbourList&,
     const scalar t,
-    vectorField& x
+    vectorField& x,
+    vectorField&
 ) const
 {
     const vector d(motion_->value(t));

@@ -232,13 +232,16 @@ public:
             ) const
             {}
 
-            //- 4. Constrain the final positions at t^{n+1}
+            //- 4. Constrain the final positions at t^{n+1} (and the
+            //  velocities that go with them: the solids' sub-steps have
+            //  moved them since 3)
             virtual void constrainPositions
             (
                 const sphParticles&,
                 const neighbourList&,
                 const scalar t,
-                vectorField& x
+                vectorField& x,
+                vectorField& U
             ) const
             {}
 

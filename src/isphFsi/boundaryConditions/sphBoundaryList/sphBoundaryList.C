@@ -154,12 +154,13 @@ void Foam::sphBoundaryList::constrainPositions
     const sphParticles& particles,
     const neighbourList& nbrs,
     const scalar t,
-    vectorField& x
+    vectorField& x,
+    vectorField& U
 ) const
 {
     forAll(*this, i)
     {
-        operator[](i).constrainPositions(particles, nbrs, t, x);
+        operator[](i).constrainPositions(particles, nbrs, t, x, U);
     }
 }
 

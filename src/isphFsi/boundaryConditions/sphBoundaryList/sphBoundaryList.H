@@ -134,7 +134,8 @@ public:
                 const sphParticles& particles,
                 const neighbourList& nbrs,
                 const scalar t,
-                vectorField& x
+                vectorField& x,
+                vectorField& U
             ) const;
 };
 

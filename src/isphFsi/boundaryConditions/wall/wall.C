@@ -80,7 +80,6 @@ void Foam::sphBoundaries::wall::findNormals
     const vectorField& x = particles.x();
     const scalarField& m = particles.m();
     const scalarField& rho = particles.rho();
-    const labelList& kind = particles.kind();
     const scalar reach2 = sqr(1.5*particles.dx());
 
     vectorField gradC(ids_.size(), Zero);
@@ -91,7 +90,7 @@ void Foam::sphBoundaries::wall::findNormals
         for (label k = nbrs.begin(i); k < nbrs.end(i); ++k)
         {
             const label j = nbrs.nbr(k);
-            if (kind[j] == sphParticles::WALL)
+            if (!particles.moves(j))
             {
                 gradC[q] += (m[j]/rho[j])*nbrs.gradW(k);
             }
@@ -114,7 +113,7 @@ void Foam::sphBoundaries::wall::findNormals
         {
             const label j = nbrs.nbr(k);
             const vector d(x[i] - x[j]);
-            if (kind[j] != sphParticles::WALL || magSqr(d) > reach2) continue;
+            if (particles.moves(j) || magSqr(d) > reach2) continue;
             const scalar c = (d/mag(d)) & out;
             if (c > best) { best = c; nb = d/mag(d); }
         }
@@ -183,7 +182,8 @@ void Foam::sphBoundaries::wall::constrainPositions
     const sphParticles& particles,
     const neighbourList& nbrs,
     const scalar,
-    vectorField& x
+    vectorField& x,
+    vectorField& U
 ) const
 {
     if (!on_) return;
@@ -192,10 +192,12 @@ void Foam::sphBoundaries::wall::constrainPositions
     forFacePairs
     (
         particles, nbrs, x,
-        [&](const label a, const label, const scalar s, const vector& nw)
+        [&](const label a, const label w, const scalar s, const vector& nw)
         {
             if (s >= sMin) return;
             x[a] += (sMin - s)*nw;
+            const scalar vn = (U[a] - U[w]) & nw;
+            if (vn < 0) U[a] -= vn*nw;
             #pragma omp atomic
             ++nMoved;
         }

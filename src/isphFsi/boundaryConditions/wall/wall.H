@@ -15,13 +15,13 @@ Class
     Foam::sphBoundaries::wall
 
 Description
-    A wall the water does not pass: the kinematic no-penetration condition
-    on the wall's face, for the water that the pressure does not reach
-    (free-surface water, p = 0, sliding along a wall or running over a
-    floor beside walls found dry).  The face lies half a spacing in front
-    of the wall's first layer of particles; a water particle's centre
-    stays at least faceDistance dx from it.  For a fluid particle a and a
-    face particle w of the wall (outward normal n_w) in front of which a
+    A wall that water does not pass: the kinematic no-penetration
+    condition on the wall's face, for the water that the pressure does not
+    reach (free-surface water, p = 0, sliding along a wall or running over
+    a floor beside walls found dry).  The face lies half a spacing in front
+    of the wall's first layer of particles; a water particle's centre stays
+    at least faceDistance dx from it.  For a fluid particle a and a face
+    particle w of the wall (outward normal n_w) in front of which a
     lies (its offset from w across n_w at most 0.75 dx), with
 
         s = (x_a - x_w) . n_w,     s_min = (0.5 + faceDistance) dx,
@@ -32,17 +32,17 @@ Description
         u_a -= min((u_a - u_w) . n_w, 0) n_w     if s <= s_min,
 
     (free slip: the tangential velocity is kept) and at the end of the
-    step the position is moved out to it,
+    step the position is moved out to it and the approach removed again,
 
         x_a += (s_min - s) n_w                   if s < s_min.
 
-    The condition does nothing to water that keeps its distance, so water
-    the pressure holds (hydrostatic water on a floor sits at s = dx) is
+    The condition does nothing to a particle that keeps its distance, so
+    water the pressure holds (hydrostatic water on a floor sits at s = dx) is
     left alone.  The normals are found once, from the first neighbour
-    list: the outward direction -grad C_w of the wall's colour
-    C = sum_b V_b W_wb (walls only), taken along the lattice: n_w is the
-    unit vector from the wall neighbour within 1.5 dx best aligned with
-    -grad C_w to w (exact on a lattice's flat faces; next to a concave
+    list: the outward direction -grad C_w of the colour of what does not
+    move, C = sum_b V_b W_wb over walls and clamped solid particles, taken
+    along the lattice: n_w is the unit vector from the neighbour that does
+    not move within 1.5 dx best aligned with -grad C_w to w (exact on a lattice's flat faces; next to a concave
     corner -grad C leans by up to 20 degrees, which would push the corner's
     water off at the start).  Face particles: |grad C_w| at least half the
     wall's largest.  A moving wall (movingWall) moves rigidly without
@@ -51,8 +51,13 @@ Description
 
     Every wall material has this condition: the scene adds one
     (named after the material) for each rigidWall material that no
-    condition of type wall names.  Solid particles are not held by it
-    (their sub-steps move them after the correction).
+    condition of type wall names.
+
+    Solids are not held by it: a hypoelastic solid's stress integrates its
+    velocity gradient, so a position moved out of the wall leaves the
+    solid squashed without stress (an elastic block thrown at a floor at
+    0.5 m/s stayed 27 % shorter, at rest).  A wall for solids needs a
+    contact force in their sub-steps (see Foam::bodyContact).
 
 Usage
     \verbatim
@@ -125,7 +130,8 @@ class wall
         //  found at the first call
         mutable vectorField normal_;
 
-        //- Water particles moved out to the face so far
+        //- Positions moved out to the face so far (a particle in a corner
+        //  counts once per wall)
         mutable label nMoved_;
 
 
@@ -186,7 +192,7 @@ public:
             );
         }
 
-        //- The approach of water touching the face removed
+        //- The approach of particles touching the face removed
         virtual void constrainVelocity
         (
             const sphParticles& particles,
@@ -195,16 +201,18 @@ public:
             vectorField& U
         ) const;
 
-        //- Water inside faceDistance moved out to it
+        //- Particles inside faceDistance moved out to it, their approach
+        //  removed
         virtual void constrainPositions
         (
             const sphParticles& particles,
             const neighbourList& nbrs,
             const scalar t,
-            vectorField& x
+            vectorField& x,
+            vectorField& U
         ) const;
 
-        //- Water particles moved out to the face so far
+        //- Positions moved out to the face so far
         label nMoved() const { return nMoved_; }
 };
 

@@ -373,7 +373,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
         profile_.solid += since(ts);
     }
     // The boundary conditions have the last word on the positions
-    boundaries_.constrainPositions(particles, nbrs_, t, x);
+    boundaries_.constrainPositions(particles, nbrs_, t, x, particles.U());
     profile_.rest += since(t0);
     ++profile_.nSteps;
     profile_.nIterations += perf.nIterations;
