@@ -104,6 +104,33 @@ int main(int argc, char *argv[])
                 " tangential kept, wall unmoved", U[6].y()));
     }
 
+    // Water on solid particles at 0.6 dx: a moving one (2 m) shares the
+    // impulse, the pair's momentum kept; a clamped one is rigid
+    {
+        sphParticles P(2, dx);
+        P.setSize(4);
+        const scalar m = 0.1;
+        particle(P, 0, point(0, 0.6*dx, 0), vector(0.3, -1, 0), false, m);
+        particle(P, 1, point(0, 0, 0), vector(0, 0.5, 0), false, 2*m);
+        particle(P, 2, point(1, 0.6*dx, 0), vector(0, -1, 0), false, m);
+        particle(P, 3, point(1, 0, 0), vector::zero, false, m);
+        P.kind()[1] = sphParticles::SOLID;
+        P.kind()[3] = sphParticles::SOLID;
+        P.fixed()[3] = true;
+        neighbourList nbrs(*k);
+        nbrs.build(P.x(), 2);
+        const vectorField U0(P.U());
+        coll.correctVelocity(P, nbrs, P.U());
+        const vectorField& U = P.U();
+        const scalar vn0 = U0[0].y() - U0[1].y(), vn = U[0].y() - U[1].y();
+        check(mag(vn + e*vn0) < 1e-12 && mag(U[0].x() - 0.3) < 1e-15,
+            fmt("water on a moving solid: normal relative velocity %.3f -> %.3f", vn0, vn));
+        check(mag(m*U[0] + 2*m*U[1] - m*U0[0] - 2*m*U0[1]) < 1e-15,
+            "water on a moving solid: the pair's momentum kept (the solid takes the impulse)");
+        check(mag(U[2].y() - e) < 1e-12 && U[3] == U0[3],
+            "water on a clamped solid: rigid, -1 -> e, the clamp unmoved");
+    }
+
     // Many at once: a jittered lattice, random velocities, a wall row below
     for (const bool withWall : {false, true})
     {

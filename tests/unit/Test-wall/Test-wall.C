@@ -28,8 +28,13 @@ Description
         and between two; in the corner, out of both walls;
       - touching the face, an approach velocity loses its normal part, the
         tangential part kept; a leaving one, or one off the face, is kept;
-      - faceDistance 0 holds the centre at the face itself; noPenetration
-        false does nothing;
+      - faceDistance 0 holds the centre at the face itself, the default
+        0.25 a quarter spacing off it; noPenetration false does nothing;
+      - solids (the kinematic contact, at s_min = dx whatever
+        faceDistance is): in a sub-step the approach that would pass
+        s_min is cut to land on it, nothing pushes out; after
+        the correction the approach of a touching solid is removed; a
+        solid's position is never moved;
       - sphBoundaryList adds the condition for a rigidWall material that
         no wall condition holds, and not beside a user's.
 
@@ -103,7 +108,10 @@ int main(int argc, char *argv[])
     kd.add("type", "cubicSpline");
     autoPtr<sphKernel> k(sphKernel::New(kd, 2, 1.3*dx));
 
-    const dictionary on(IStringStream("type wall; material walls;")());
+    const dictionary on
+    (
+        IStringStream("type wall; material walls; faceDistance 0.5;")()
+    );
 
     // The lattice, untouched
     {
@@ -195,6 +203,21 @@ int main(int argc, char *argv[])
             "faceDistance 0: 0.3 dx off the face kept, -0.2 dx -> 0"
         );
 
+        // The default faceDistance, 0.25: 0.3 dx off the face kept,
+        // -0.2 dx -> 0.25 dx
+        const dictionary byDefault(IStringStream("type wall; material walls;")());
+        sphBoundaries::wall quarter("walls", byDefault, geometry, materials);
+        quarter.select(P, 3);
+        vectorField xq(P.x());
+        xq[n0 + 1] = point(8.0*dx, -0.2*dx, 0);
+        quarter.constrainPositions(P, nbrs, 0, xq, U);
+        check
+        (
+            xq[n0] == P.x()[n0]
+         && mag(xq[n0 + 1] - point(8.0*dx, 0.25*dx, 0)) < e,
+            "by default faceDistance 0.25: 0.3 dx off the face kept, -0.2 dx -> 0.25 dx"
+        );
+
         const dictionary off(IStringStream
         (
             "type wall; material walls; noPenetration false;"
@@ -209,6 +232,61 @@ int main(int argc, char *argv[])
         bool same = true;
         forAll(x1, i) { same = same && x1[i] == P.x()[i] && U1[i] == U1c[i]; }
         check(same, "noPenetration false: nothing changed");
+    }
+
+    // Solids in their sub-steps (constrainSolidVelocity, the sub-cloud of
+    // map): the approach that would take a particle past s_min = dx (its
+    // volume's edge on the face) in one sub-step dt is cut to land on it;
+    // nothing pushes out
+    {
+        const List<point> extra
+        ({
+            point(8.5*dx, 0.6*dx, 0),   // 0.1 dx outside s_min
+            point(6.5*dx, 0.6*dx, 0),   // the same, slow
+            point(7.5*dx, 0.4*dx, 0),   // 0.1 dx inside
+            point(0.6*dx, 3.5*dx, 0)    // at the left wall, leaving
+        });
+        sphParticles P(2, dx);
+        build(P, extra);
+        const label n0 = P.size() - extra.size();
+        labelList map(extra.size());
+        forAll(map, q)
+        {
+            map[q] = n0 + q;
+            P.kind()[n0 + q] = sphParticles::SOLID;
+        }
+        neighbourList nbrs(*k);
+        nbrs.build(P.x(), 2);
+        // (faceDistance, the water's, left at its default: solids touch at
+        // their volume's edge, s_min = dx, whatever it is)
+        const dictionary byDefault(IStringStream("type wall; material walls;")());
+        sphBoundaries::wall wall("walls", byDefault, geometry, materials);
+        wall.select(P, 3);
+        const scalar dt = 0.002;    // 0.1 dx in dt: 0.5 m/s
+        vectorField xs(extra.size());
+        forAll(xs, q) { xs[q] = P.x()[map[q]]; }
+        vectorField Us(extra.size());
+        Us[0] = vector(0.2, -1, 0);
+        Us[1] = vector(0.2, -0.3, 0);
+        Us[2] = vector(0.2, -1, 0);
+        Us[3] = vector(1, 0.1, 0);
+        const vectorField Us0(Us);
+        wall.constrainSolidVelocity(P, nbrs, map, dt, xs, Us);
+        const scalar e = 1e-12;
+        check(mag(Us[0] - vector(0.2, -0.5, 0)) < e,
+            "a solid 0.1 dx off s_min: approach -1 -> -0.5 m/s (lands on it in dt)");
+        check(Us[1] == Us0[1], "a slow approach that stays off: kept");
+        check(Us[2] == vector(0.2, 0, 0),
+            "a solid inside s_min: the approach removed, nothing pushes it out");
+        check(Us[3] == Us0[3], "leaving the left wall: kept");
+        vectorField Uf(P.size(), Zero);
+        Uf[n0 + 2] = vector(0.2, -1, 0);
+        wall.constrainVelocity(P, nbrs, 0, Uf);
+        check(Uf[n0 + 2] == vector(0.2, 0, 0),
+            "after the correction a moving solid touching the face: approach removed");
+        vectorField xc(P.x()), Uc(Uf);
+        wall.constrainPositions(P, nbrs, 0, xc, Uc);
+        check(xc[n0 + 2] == P.x()[n0 + 2], "a solid's position is never moved");
     }
 
     // The list's default: one wall condition per rigidWall material that no

@@ -7,8 +7,8 @@ of Martin & Moyce (1952,
 Phil. Trans. R. Soc. A 244, two column sizes; Koshizuka & Oka 1996,
 Nucl. Sci. Eng. 123).  Column L = 0.146 m, g = 9.81 m/s^2 (as in
 constant/sphProperties).  The measure and the pass rule are in
-bin/tools/frontcheck.py.  The water stays 0.5 dx off the tank's faces
-(sphcloud.check_faces).
+bin/tools/frontcheck.py.  The water stays faceDistance = 0.25 dx (the wall
+condition's default) off the tank's faces (sphcloud.check_faces).
 """
 import os
 import sys
@@ -24,6 +24,6 @@ ok = frontcheck.check(os.path.dirname(here), L=0.146, g=9.81,
 # collisions): the tank's faces x = 0, x = 0.584 m, y = 0
 # (constant/sphProperties)
 faces = [((0, 0, 0), (1, 0, 0)), ((0.584, 0, 0), (-1, 0, 0)), ((0, 0, 0), (0, 1, 0))]
-ok = sphcloud.check_faces(os.path.dirname(here), faces) and ok
+ok = sphcloud.check_faces(os.path.dirname(here), faces, least=0.25) and ok
 print('PASS' if ok else 'FAIL')
 sys.exit(0 if ok else 1)

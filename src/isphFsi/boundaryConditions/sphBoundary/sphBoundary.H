@@ -39,6 +39,13 @@ Description
       4. constrainPositions    at the end of the step, after shifting and
                                the effects' constraints, at t^{n+1}
 
+    and, for sub-cycled solids (Foam::solidSubcycle), in each sub-step:
+
+      S. constrainSolidVelocity after the sub-step's kick, before its
+                               advection: the solids' own sub-cloud
+                               (xs, us; solid s is particle map[s] of
+                               the cloud), the neighbours of the step
+
     and maxDeltaT(t^n), its own time-step bound, before the step.
 
 Usage
@@ -242,6 +249,21 @@ public:
                 const scalar t,
                 vectorField& x,
                 vectorField& U
+            ) const
+            {}
+
+            //- S. Constrain the velocity of the sub-cycled solids in a
+            //  sub-step: Us of the sub-cloud at positions xs, solid s
+            //  being particle map[s] of particles (whose neighbours nbrs
+            //  are those of the step)
+            virtual void constrainSolidVelocity
+            (
+                const sphParticles&,
+                const neighbourList&,
+                const labelList& map,
+                const scalar dt,
+                const vectorField& xs,
+                vectorField& Us
             ) const
             {}
 

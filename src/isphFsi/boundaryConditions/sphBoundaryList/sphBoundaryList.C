@@ -164,5 +164,24 @@ void Foam::sphBoundaryList::constrainPositions
     }
 }
 
+void Foam::sphBoundaryList::constrainSolidVelocity
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs,
+    const labelList& map,
+    const scalar dt,
+    const vectorField& xs,
+    vectorField& Us
+) const
+{
+    forAll(*this, i)
+    {
+        operator[](i).constrainSolidVelocity
+        (
+            particles, nbrs, map, dt, xs, Us
+        );
+    }
+}
+
 
 // ************************************************************************* //

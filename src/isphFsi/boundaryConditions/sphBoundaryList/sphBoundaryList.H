@@ -33,6 +33,9 @@ Description
          (effects: smoothVelocity, shiftPositions, constrainPositions)
       4. constrainPositions     t^{n+1} last, so that the conditions win
 
+    and in each sub-step of sub-cycled solids (Foam::solidSubcycle)
+      S. constrainSolidVelocity         after the sub-step's kick
+
     and maxDeltaT(t^n), the smallest bound of the conditions, before the
     step.  The particles of each condition are selected (select) once they
     exist: generated, or read back at a restart.
@@ -136,6 +139,16 @@ public:
                 const scalar t,
                 vectorField& x,
                 vectorField& U
+            ) const;
+
+            void constrainSolidVelocity
+            (
+                const sphParticles& particles,
+                const neighbourList& nbrs,
+                const labelList& map,
+                const scalar dt,
+                const vectorField& xs,
+                vectorField& Us
             ) const;
 };
 

@@ -35,7 +35,7 @@ Foam::sphBoundaries::wall::wall
 )
 :
     sphBoundary(name, dict, geometryDict, materials),
-    faceDistance_(dict.getOrDefault<scalar>("faceDistance", 0.5)),
+    faceDistance_(dict.getOrDefault<scalar>("faceDistance", 0.25)),
     on_(dict.getOrDefault<bool>("noPenetration", true)),
     normal_(),
     nMoved_(0)
@@ -67,7 +67,8 @@ void Foam::sphBoundaries::wall::describe(Ostream& os) const
         return;
     }
     os  << "no penetration: water centres kept " << faceDistance_
-        << " dx from the face (free slip)";
+        << " dx from the face (free slip), moving solids by kinematic"
+        << " contact";
 }
 
 void Foam::sphBoundaries::wall::findNormals
@@ -122,35 +123,65 @@ void Foam::sphBoundaries::wall::findNormals
 }
 
 template<class Visit>
+inline void Foam::sphBoundaries::wall::forFaces
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs,
+    const vectorField& xw,
+    const label a,
+    const vector& xa,
+    const Visit& visit
+) const
+{
+    const labelList& kind = particles.kind();
+    const scalar dx = particles.dx();
+    const scalar behind = -0.5*dx;
+    const scalar side2 = sqr(0.75*dx);
+    for (label k = nbrs.begin(a); k < nbrs.end(a); ++k)
+    {
+        const label w = nbrs.nbr(k);
+        const vector& nw = normal_[w];
+        if (kind[w] != sphParticles::WALL || magSqr(nw) == 0) continue;
+        const vector r(xa - xw[w]);
+        const scalar s = r & nw;
+        if (s < behind || magSqr(r - s*nw) > side2) continue;
+        visit(w, s, nw);
+    }
+}
+
+template<class Visit>
 void Foam::sphBoundaries::wall::forFacePairs
 (
     const sphParticles& particles,
     const neighbourList& nbrs,
     const vectorField& x,
+    const bool solids,
     const Visit& visit
 ) const
 {
     if (normal_.size() != particles.size()) findNormals(particles, nbrs);
     const label n = particles.size();
     const labelList& kind = particles.kind();
-    const scalar dx = particles.dx();
-    const scalar behind = -0.5*dx;
-    const scalar side2 = sqr(0.75*dx);
 
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < n; ++a)
     {
-        if (kind[a] != sphParticles::FLUID) continue;
-        for (label k = nbrs.begin(a); k < nbrs.end(a); ++k)
+        if
+        (
+            kind[a] != sphParticles::FLUID
+         && !(solids && kind[a] == sphParticles::SOLID && particles.moves(a))
+        )
         {
-            const label w = nbrs.nbr(k);
-            const vector& nw = normal_[w];
-            if (kind[w] != sphParticles::WALL || magSqr(nw) == 0) continue;
-            const vector r(x[a] - x[w]);
-            const scalar s = r & nw;
-            if (s < behind || magSqr(r - s*nw) > side2) continue;
-            visit(a, w, s, nw);
+            continue;
         }
+        forFaces
+        (
+            particles, nbrs, x, a, x[a],
+            [&](const label w, const scalar s, const vector& nw)
+            {
+                visit(a, w, s, nw);
+            }
+        );
     }
 }
 
@@ -163,14 +194,19 @@ void Foam::sphBoundaries::wall::constrainVelocity
 ) const
 {
     if (!on_) return;
-    const scalar sMin = (0.5 + faceDistance_)*particles.dx();
-    const scalar touch = sMin*(1 + 1e-9);
+    // Water at faceDistance, solids at their particle volume's edge
+    const scalar touch = (0.5 + faceDistance_)*particles.dx()*(1 + 1e-9);
+    const scalar touchSolid = particles.dx()*(1 + 1e-9);
+    const labelList& kind = particles.kind();
     forFacePairs
     (
-        particles, nbrs, particles.x(),
+        particles, nbrs, particles.x(), true,
         [&](const label a, const label w, const scalar s, const vector& nw)
         {
-            if (s > touch) return;
+            if (s > (kind[a] == sphParticles::FLUID ? touch : touchSolid))
+            {
+                return;
+            }
             const scalar vn = (U[a] - U[w]) & nw;
             if (vn < 0) U[a] -= vn*nw;
         }
@@ -191,7 +227,7 @@ void Foam::sphBoundaries::wall::constrainPositions
     label nMoved = 0;
     forFacePairs
     (
-        particles, nbrs, x,
+        particles, nbrs, x, false,
         [&](const label a, const label w, const scalar s, const vector& nw)
         {
             if (s >= sMin) return;
@@ -203,6 +239,41 @@ void Foam::sphBoundaries::wall::constrainPositions
         }
     );
     nMoved_ += nMoved;
+}
+
+void Foam::sphBoundaries::wall::constrainSolidVelocity
+(
+    const sphParticles& particles,
+    const neighbourList& nbrs,
+    const labelList& map,
+    const scalar dt,
+    const vectorField& xs,
+    vectorField& Us
+) const
+{
+    if (!on_) return;
+    if (normal_.size() != particles.size()) findNormals(particles, nbrs);
+    const scalar sMin = particles.dx();
+    const vectorField& U = particles.U();
+
+    #pragma omp parallel for schedule(static)
+    for (label q = 0; q < map.size(); ++q)
+    {
+        const label a = map[q];
+        if (!particles.moves(a)) continue;
+        forFaces
+        (
+            particles, nbrs, particles.x(), a, xs[q],
+            [&](const label w, const scalar s, const vector& nw)
+            {
+                // The approach that would take it past the face in this
+                // sub-step; nothing pushes out
+                const scalar vn = (Us[q] - U[w]) & nw;
+                const scalar vMin = min((sMin - s)/dt, scalar(0));
+                if (vn < vMin) Us[q] += (vMin - vn)*nw;
+            }
+        );
+    }
 }
 
 

@@ -49,15 +49,34 @@ Description
     rotating, so its normals hold; the condition uses each wall particle's
     current position and velocity, and is to be listed after the motion.
 
+    faceDistance is 0.25 by default, not 0.5 (the rest lattice's first
+    layer, s = dx): at 0.5 the first layer of water can give nothing to an
+    impact while the pressure equation, whose wall rows do not know the
+    condition, lets the next layer come on, so that layer is squeezed onto
+    it (closest water pairs 0.34 dx at the first layer in the elastic
+    baffle's sloshing at b/4, 0.39 dx in the closed dam break at L/40,
+    where 0.25 keeps them above 0.4 dx).
+
     Every wall material has this condition: the scene adds one
     (named after the material) for each rigidWall material that no
     condition of type wall names.
 
-    Solids are not held by it: a hypoelastic solid's stress integrates its
-    velocity gradient, so a position moved out of the wall leaves the
-    solid squashed without stress (an elastic block thrown at a floor at
-    0.5 m/s stayed 27 % shorter, at rest).  A wall for solids needs a
-    contact force in their sub-steps (see Foam::bodyContact).
+    A moving solid particle touching the face has its approach removed
+    in the same way after the correction, and in each of the solids'
+    sub-steps (Foam::solidSubcycle, after the kick, sub-step dt_s) the
+    approach that would take it past the face in that sub-step,
+
+        u_a += (v_min - v_n) n_w   if v_n < v_min,
+        v_n = (u_a - u_w) . n_w,   v_min = min((s_min - s)/dt_s, 0),
+
+    (nothing pushes out), so a solid meets a wall as a kinematic contact: the particles at the face stop, the rest
+    of the body is stopped by the stress this compression builds (the
+    solid's velocity gradient sees the stop).  A solid particle touches
+    the face at its volume's edge, s_min = dx, whatever faceDistance is.  Its positions are not
+    moved: a hypoelastic solid's stress integrates its velocity
+    gradient, so a position moved out of the wall would leave the solid
+    squashed without stress (an elastic block thrown at a floor at 0.5
+    m/s stayed 27 % shorter, at rest).
 
 Usage
     \verbatim
@@ -67,7 +86,7 @@ Usage
         {
             type          wall;
             material      walls;       // or shape tank;
-            faceDistance  0.5;         // [dx]
+            faceDistance  0.25;        // [dx]
         }
     }
     \endverbatim
@@ -77,7 +96,7 @@ Usage
         type         | wall                                     | yes      |
         shape        | name of a shape of 'geometry'            | one of   |
         material     | name of a rigidWall material             | one of   |
-        faceDistance | closest approach of a water centre to the face [dx], in [0, 0.5] | no | 0.5
+        faceDistance | closest approach of a water centre to the face [dx], in [0, 0.5] | no | 0.25
         noPenetration | the condition on (false: the wall acts through the pressure equation only) | no | true
     \endtable
     Every particle selected must be a wall particle (kind WALL).
@@ -97,6 +116,7 @@ See also
     Foam::sphBoundary
     Foam::sphBoundaries::movingWall
     Foam::sphEffects::particleCollisions
+    Foam::solidSubcycle
 
 SourceFiles
     wall.C
@@ -144,14 +164,29 @@ class wall
             const neighbourList& nbrs
         ) const;
 
-        //- Visit each (fluid a, face particle w) pair of this wall with a
-        //  in front of w: f(a, w, s, n_w); a's position as it is then
+        //- Visit each face particle w of this wall (positions xw) that a
+        //  particle a at xa is in front of: f(w, s, n_w)
+        template<class Visit>
+        inline void forFaces
+        (
+            const sphParticles& particles,
+            const neighbourList& nbrs,
+            const vectorField& xw,
+            const label a,
+            const vector& xa,
+            const Visit& visit
+        ) const;
+
+        //- Visit each (a, face particle w) pair of this wall with a in
+        //  front of w: f(a, w, s, n_w), a a fluid particle or (solids)
+        //  also a moving solid one; positions x as they are then
         template<class Visit>
         void forFacePairs
         (
             const sphParticles& particles,
             const neighbourList& nbrs,
             const vectorField& x,
+            const bool solids,
             const Visit& visit
         ) const;
 
@@ -210,6 +245,18 @@ public:
             const scalar t,
             vectorField& x,
             vectorField& U
+        ) const;
+
+        //- The approach of sub-cycled solid particles touching the face
+        //  removed in each sub-step (the contact of solids and walls)
+        virtual void constrainSolidVelocity
+        (
+            const sphParticles& particles,
+            const neighbourList& nbrs,
+            const labelList& map,
+            const scalar dt,
+            const vectorField& xs,
+            vectorField& Us
         ) const;
 
         //- Positions moved out to the face so far

@@ -66,8 +66,8 @@ void Foam::sphEffects::particleCollisions::describe(Ostream& os) const
 {
     os  << "particleCollisions: fluid particles closer than " << distance_
         << " dx that approach collide (Kruisbrink et al. 2018), restitution "
-        << e_ << "; walls and solids are rigid partners at " << wallDistance_
-        << " dx";
+        << e_ << "; walls and solids are partners at " << wallDistance_
+        << " dx (moving solids with their mass, walls and clamps rigid)";
     if (constrain_)
     {
         os  << ", and water is kept " << wallDistance_
@@ -110,7 +110,7 @@ void Foam::sphEffects::particleCollisions::correctVelocity
     }
 
     // Each pair once: a pair of colliding particles in the row of the
-    // first, a rigid partner in the fluid particle's row
+    // first, a wall or solid partner in the fluid particle's row
     for (label i = 0; i < n; ++i)
     {
         if (!close_[i]) continue;
@@ -125,8 +125,10 @@ void Foam::sphEffects::particleCollisions::correctVelocity
             const vector nij(r/Foam::sqrt(r2));
             const scalar vn = (U[i] - U[j]) & nij;
             if (vn >= 0) continue;
-            if (both)
+            if (particles.moves(j))
             {
+                // Two fluid particles, or water and a moving solid: the
+                // pair's momentum kept
                 const scalar mt = m[i] + m[j];
                 U[i] -= ((1 + e_)*m[j]/mt*vn)*nij;
                 U[j] += ((1 + e_)*m[i]/mt*vn)*nij;

@@ -26,7 +26,9 @@ Description
         u_b += (1 + e) m_a/(m_a + m_b) v_n n,
     which changes the kinetic energy by -(1 - e^2)/2 m_a m_b/(m_a + m_b)
     v_n^2 <= 0.  A wall or solid particle closer than wallDistance dx is a
-    rigid partner (m_b -> inf): u_a -= (1 + e) v_n n.
+    partner of the same law: a moving solid particle with its own mass
+    (the pair's momentum kept across the water-solid interface), a wall
+    or clamped particle rigid (m_b -> inf): u_a -= (1 + e) v_n n.
 
     The pairs are resolved one after the other (Gauss-Seidel, in particle
     order, so the result does not depend on the thread count), on the

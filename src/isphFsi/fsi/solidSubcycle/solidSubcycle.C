@@ -19,11 +19,13 @@ Foam::solidSubcycle::solidSubcycle
 (
     const sphKernel& kernel,
     const sphEffectList& effects,
+    const sphBoundaryList& boundaries,
     const label nDim,
     const scalar dx
 )
 :
     effects_(effects),
+    boundaries_(boundaries),
     solids_(nDim, dx),
     nbrs_(kernel),
     nCloud_(-1),
@@ -33,6 +35,7 @@ Foam::solidSubcycle::solidSubcycle
 void Foam::solidSubcycle::advance
 (
     sphParticles& particles,
+    const neighbourList& nbrs,
     const vectorField& aWater,
     const scalar t0,
     const scalar dt,
@@ -56,7 +59,6 @@ void Foam::solidSubcycle::advance
     vectorField& x = solids_.x();
     vectorField& U = solids_.U();
     acc_.setSize(ns);
-    const bool loaded = aWater.size() == particles.size();
     const sphEffectList::stepKind solid = sphEffectList::stepKind::solid;
     for (label k = 0; k < nSubSteps_; ++k)
     {
@@ -70,8 +72,10 @@ void Foam::solidSubcycle::advance
         for (label s = 0; s < ns; ++s)
         {
             if (!solids_.moves(s)) continue;
-            U[s] += dts*(loaded ? acc_[s] + aWater[map_[s]] : acc_[s]);
+            U[s] += dts*(acc_[s] + aWater[map_[s]]);
         }
+        // The boundary conditions' contact (walls: no approach)
+        boundaries_.constrainSolidVelocity(particles, nbrs, map_, dts, x, U);
         // Advection velocity (eq. 35, XSPH of the solids) and position
         // (eq. 36), as in the fluid step
         advection_.advect

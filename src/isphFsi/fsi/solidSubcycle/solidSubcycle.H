@@ -61,6 +61,7 @@ SourceFiles
 #include "sphEffectList.H"
 #include "neighbourList.H"
 #include "sphAdvection.H"
+#include "sphBoundaryList.H"
 #include "PtrList.H"
 
 namespace Foam
@@ -71,6 +72,10 @@ class sphKernel;
 class solidSubcycle
 {
     const sphEffectList& effects_;
+
+    //- The boundary conditions (their contact with the solids in each
+    //  sub-step)
+    const sphBoundaryList& boundaries_;
 
     //- The solids alone, and the index of each in the whole cloud
     sphParticles solids_;
@@ -93,6 +98,7 @@ public:
     (
         const sphKernel& kernel,
         const sphEffectList& effects,
+        const sphBoundaryList& boundaries,
         const label nDim,
         const scalar dx
     );
@@ -108,10 +114,12 @@ public:
 
     //- Advance the solids of particles from t0 over dt in sub-steps of
     //  at most dtSolid, with the water's acceleration aWater (whole-cloud
-    //  field; empty: none, the one pressure equation's coupling)
+    //  field); nbrs: the cloud's neighbours of the step (the boundary
+    //  conditions' contact)
     void advance
     (
         sphParticles& particles,
+        const neighbourList& nbrs,
         const vectorField& aWater,
         const scalar t0,
         const scalar dt,

@@ -76,7 +76,7 @@ Foam::isphProjection::isphProjection
         (
             new solidSubcycle
             (
-                kernel, effects, nDim,
+                kernel, effects, boundaries, nDim,
                 sphDict.get<scalar>("particleSpacing")
             )
         );
@@ -245,9 +245,12 @@ void Foam::isphProjection::correct(sphParticles& particles, const scalar dt)
     (
         particles, materials_, nbrs_, ppe_, particles.p(), aPressure_
     );
-    // Staggered: the water's force on the sub-cycled solids, handed over.
-    // One pressure equation: the solids ran their sub-steps under the last
-    // step's pressure force aWater_ (evolve sized it): the increment now
+    // The water's force on a sub-cycled solid: the pressure's and the
+    // reaction of the fluid step's neighbour terms (acc_ of predict: the
+    // viscous force of the water next to it), so that each pair's forces
+    // stay equal and opposite.  Staggered: handed over.  One pressure
+    // equation: the solids ran their sub-steps under the last step's force
+    // aWater_ (evolve sized it): the increment now
     const bool handOver = subcycle_.valid() && !onePPE_;
     if (handOver) { aWater_.setSize(n); aWater_ = Zero; }
     vectorField& x = particles.x();
@@ -256,16 +259,17 @@ void Foam::isphProjection::correct(sphParticles& particles, const scalar dt)
     {
         if (!particles.moves(i)) continue;
         if (inStep(particles, i)) U[i] += dt*aPressure_[i];
-        else if (handOver) aWater_[i] = aPressure_[i];
+        else if (handOver) aWater_[i] = aPressure_[i] + acc_[i];
         else
         {
             // A solid of the one pressure equation, sub-cycled to u*, x*
             // under the last force: the increment, with the trapezoidal
             // rule's displacement (eq. 36) of it
-            const vector da = aPressure_[i] - aWater_[i];
+            const vector aw(aPressure_[i] + acc_[i]);
+            const vector da(aw - aWater_[i]);
             U[i] += dt*da;
             x[i] += (0.5*dt*dt)*da;
-            aWater_[i] = aPressure_[i];
+            aWater_[i] = aw;
         }
     }
 
@@ -328,7 +332,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
             aWater_.setSize(particles.size());
             aWater_ = Zero;
         }
-        subcycle_->advance(particles, aWater_, t - dt, dt, dtSolid_);
+        subcycle_->advance(particles, nbrs_, aWater_, t - dt, dt, dtSolid_);
         profile_.solid += since(ts);
     }
 
@@ -338,8 +342,9 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     profile_.neighbours += since(t0);
 
     // The solids of the one pressure equation enter it with the velocity
-    // their sub-steps would have had without the last pressure force
-    // (the equation gives the whole of it; the correction then adds the
+    // their sub-steps would have had under this step's viscous force
+    // of the water instead of the last step's whole force of the water
+    // (the equation gives the pressure's; the correction then adds the
     // increment)
     const vectorField* Uppe = &particles.U();
     if (onePPE_)
@@ -347,7 +352,10 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
         Uppe_ = particles.U();
         forAll(Uppe_, i)
         {
-            if (!inStep(particles, i)) Uppe_[i] -= dt*aWater_[i];
+            if (!inStep(particles, i))
+            {
+                Uppe_[i] -= dt*(aWater_[i] - acc_[i]);
+            }
         }
         Uppe = &Uppe_;
     }
@@ -369,7 +377,7 @@ const Foam::ppeSolverPerformance& Foam::isphProjection::evolve
     if (subcycle_.valid() && !onePPE_)
     {
         const clock::time_point ts = clock::now();
-        subcycle_->advance(particles, aWater_, t - dt, dt, dtSolid_);
+        subcycle_->advance(particles, nbrs_, aWater_, t - dt, dt, dtSolid_);
         profile_.solid += since(ts);
     }
     // The boundary conditions have the last word on the positions

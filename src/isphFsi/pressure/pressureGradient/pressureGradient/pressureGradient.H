@@ -83,9 +83,12 @@ protected:
             return materials.ownPressure(particles, i);
         }
 
-        //- Does the pair (i, j) stay out of i's gradient?  A dry wall is
-        //  air; a solid with its own pressure exchanges nothing with its
-        //  own kind or walls
+        //- Does the pair (i, j) stay out of i's gradient?  A dry wall or
+        //  solid is air, to both sides of the pair (a dry solid particle
+        //  is not pushed by the water that does not feel it: the pair's
+        //  forces stay equal and opposite, so the momentum of water and
+        //  solids is kept); a solid with its own pressure exchanges
+        //  nothing with its own kind or walls
         static bool skip
         (
             const sphParticles& particles,
@@ -97,6 +100,7 @@ protected:
         {
             return
                 ppe.dry(particles, j)
+             || ppe.dry(particles, i)
              || (
                     ownPressure(particles, materials, i)
                  && (
