@@ -46,8 +46,9 @@ void Foam::sphEffects::solidStress::describe(Ostream& os) const
 {
     os  << "solidStress: deviatoric stress of the hypoelastic solids"
         << " (Jaumann rate, eqs. 6-8; divergence with artificial stress,"
-        << " eq. 27; explicit pressure of the solids with pressureModel"
-        << " equationOfState), built because the scene has a solid; ";
+        << " eq. 27, of S - p I where the solids' pressure is explicit,"
+        << " pressureModel equationOfState), built because the scene has a"
+        << " solid; ";
     model_->describe(os);
 }
 

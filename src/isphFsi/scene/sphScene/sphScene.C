@@ -14,6 +14,7 @@ License
 \*---------------------------------------------------------------------------*/
 #include "sphScene.H"
 #include "dictionaryKeys.H"
+#include "schemePreset.H"
 #include "particleGenerator.H"
 #include "runReport.H"
 #include "Time.H"
@@ -61,6 +62,25 @@ const Foam::dictionary& Foam::sphScene::solidStressDict
     return dictionary::null;
 }
 
+Foam::word Foam::sphScene::applyScheme(dictionary& sphDict)
+{
+    autoPtr<schemePreset> preset(schemePreset::New(sphDict));
+    DynamicList<string> set;
+    preset->apply(sphDict, set);
+    Info<< "Scheme " << preset->type() << ": "
+        << preset->description().c_str();
+    if (set.size())
+    {
+        Info<< "; it sets, where the case does not:" << nl;
+        for (const string& s : set) Info<< "    " << s.c_str() << nl;
+    }
+    else
+    {
+        Info<< nl;
+    }
+    return preset->type();
+}
+
 Foam::sphScene::sphScene(const fvMesh& mesh)
 :
     regIOobject
@@ -74,6 +94,7 @@ Foam::sphScene::sphScene(const fvMesh& mesh)
         IOobject("sphProperties", mesh.time().constant(), mesh,
             IOobject::MUST_READ, IOobject::NO_WRITE)
     ),
+    scheme_(applyScheme(dict_)),
     nDim_(mesh.nSolutionD()),
     dx_(readPositive(dict_, "particleSpacing", dimLength)),
     solidPressure_(solidPressureModel::New(solidStressDict(dict_))),
@@ -112,9 +133,9 @@ void Foam::sphScene::checkRun() const
     (
         dict_,
         {
-            "FoamFile", "particleSpacing", "latticeOrigin", "cloudName",
-            "kernel", "materials", "geometry", "effects", "boundaryConditions",
-            "pressure", "timeControl"
+            "FoamFile", "scheme", "particleSpacing", "latticeOrigin",
+            "cloudName", "kernel", "materials", "geometry", "effects",
+            "boundaryConditions", "pressure", "timeControl"
         },
         "constant/sphProperties"
     );

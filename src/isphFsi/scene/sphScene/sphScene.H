@@ -75,6 +75,9 @@ class sphScene
 {
     const fvMesh& mesh_;
     IOdictionary dict_;
+    //- The scheme preset (entry scheme), applied to dict_ before anything
+    //  reads it
+    word scheme_;
     label nDim_;
     scalar dx_;
     //- The solids' pressure model (solidStress { pressureModel ...; }),
@@ -104,6 +107,9 @@ class sphScene
     //- The dictionary of the solidStress effect in the effects of
     //  sphDict (named solidStress or of that type), else an empty one
     static const dictionary& solidStressDict(const dictionary& sphDict);
+
+    //- Apply the scheme preset of sphDict to it, log what it set; its name
+    static word applyScheme(dictionary& sphDict);
 
     // Construction, in this order
 
