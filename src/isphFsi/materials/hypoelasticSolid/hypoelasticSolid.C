@@ -107,9 +107,20 @@ Foam::sphMaterials::hypoelasticSolid::hypoelasticSolid
     const dictionary& dict
 )
 :
+    hypoelasticSolid(name, dict, elasticConstants(name, dict))
+{}
+
+
+Foam::sphMaterials::hypoelasticSolid::hypoelasticSolid
+(
+    const word& name,
+    const dictionary& dict,
+    const Pair<scalar>& Enu
+)
+:
     sphMaterial(name, dict, 0),
-    E_(elasticConstants(name, dict).first()),
-    nu_(elasticConstants(name, dict).second()),
+    E_(Enu.first()),
+    nu_(Enu.second()),
     artificialStress_(true),
     epsilon_(0.3),
     n_(4)

@@ -128,6 +128,14 @@ public:
 
     hypoelasticSolid(const word& name, const dictionary& dict);
 
+    //- With E and nu (as elasticConstants gives them) read once
+    hypoelasticSolid
+    (
+        const word& name,
+        const dictionary& dict,
+        const Pair<scalar>& Enu
+    );
+
     virtual ~hypoelasticSolid() = default;
 
     virtual sphParticles::kindType kind() const { return sphParticles::SOLID; }
