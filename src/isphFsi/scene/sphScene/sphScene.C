@@ -13,11 +13,13 @@ License
     the GNU General Public License in the file COPYING.
 \*---------------------------------------------------------------------------*/
 #include "sphScene.H"
+#include "neighbourList.H"
 #include "dictionaryKeys.H"
 #include "schemePreset.H"
 #include "particleGenerator.H"
 #include "runReport.H"
 #include "Time.H"
+#include <algorithm>
 
 namespace Foam
 {
@@ -240,6 +242,7 @@ Foam::label Foam::sphScene::buildParticles()
         (
             cloudIO_.read(particles_, materials_, initial)
         );
+        checkReadSpacing();
     }
     else
     {
@@ -251,6 +254,50 @@ Foam::label Foam::sphScene::buildParticles()
         );
     }
     return nLayers;
+}
+
+void Foam::sphScene::checkReadSpacing() const
+{
+    // The particles' number density against the lattice's: sigma_i =
+    // dx^d sum_j W_ij (self included) is 1 inside a lattice at spacing
+    // dx, and a cloud at spacing s gives about (dx/s)^d.  The 90th
+    // percentile takes the inside of the cloud (free-surface particles
+    // have fewer neighbours).  Clumped water raises it a little (pairs
+    // closer than dx): 1.11-1.14 in the L/20 dam break from 0.3 to 1 s,
+    // whose nearest-neighbour median is 0.6 dx.  The spacings a user
+    // switches between differ by 4/3 or more (b/4 -> b/6 is 1.5, L/40 ->
+    // L/80 is 2), giving 0.56 or less, 1.78 or more in 2D (0.42, 2.37 in
+    // 3D): the band 0.7-1.4 tells them apart.
+    neighbourList nbrs(kernel_());
+    nbrs.build(particles_.x(), nDim_);
+    const scalar vol = pow(dx_, nDim_);
+    const scalar Wself = kernel_->W(0);
+    List<scalar> sigma(particles_.size());
+    forAll(sigma, i)
+    {
+        scalar s = Wself;
+        for (label k = nbrs.begin(i); k < nbrs.end(i); ++k) s += nbrs.W(k);
+        sigma[i] = vol*s;
+    }
+    if (sigma.empty()) return;
+    const label k90 = (9*sigma.size())/10;
+    std::nth_element(sigma.begin(), sigma.begin() + k90, sigma.end());
+    const scalar density = sigma[k90];
+    Info<< "    number density " << density << " of a lattice at "
+        << "particleSpacing (90th percentile of dx^d sum W)" << nl;
+    if (density < 0.7 || density > 1.4)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The particles of cloud " << cloudIO_.cloudName() << " at time "
+            << mesh_.time().timeName() << " are packed " << density
+            << " times as densely as a lattice at particleSpacing " << dx_
+            << " m (90th percentile of dx^d sum W): the cloud was written "
+            << "at another spacing, about " << dx_/pow(density, 1.0/nDim_)
+            << " m.  Set particleSpacing to the cloud's, or remove "
+            << mesh_.time().timeName()
+            << "/lagrangian to generate the particles from geometry"
+            << exit(FatalIOError);
+    }
 }
 
 void Foam::sphScene::checkParticles() const

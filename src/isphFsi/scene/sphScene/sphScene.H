@@ -139,6 +139,9 @@ class sphScene
         //- Refuse a scene without fluid or solid particles
         void checkParticles() const;
 
+        //- Refuse a read cloud whose spacing is not particleSpacing
+        void checkReadSpacing() const;
+
         //- Select the boundary conditions' particles (within nLayers of
         //  their shapes) and set them to their state of the start time
         void startBoundaries(const label nLayers);
