@@ -77,6 +77,7 @@ void Foam::sphBoundaries::wall::findNormals
     const neighbourList& nbrs
 ) const
 {
+    if (normal_.size() == particles.size()) return;
     const label n = particles.size();
     const vectorField& x = particles.x();
     const scalarField& m = particles.m();
@@ -159,7 +160,7 @@ void Foam::sphBoundaries::wall::forFacePairs
     const Visit& visit
 ) const
 {
-    if (normal_.size() != particles.size()) findNormals(particles, nbrs);
+    findNormals(particles, nbrs);
     const label n = particles.size();
     const labelList& kind = particles.kind();
 
@@ -252,7 +253,7 @@ void Foam::sphBoundaries::wall::constrainSolidVelocity
 ) const
 {
     if (!on_) return;
-    if (normal_.size() != particles.size()) findNormals(particles, nbrs);
+    findNormals(particles, nbrs);
     const scalar sMin = particles.dx();
     const vectorField& U = particles.U();
 

@@ -157,7 +157,8 @@ class wall
 
     // Private Member Functions
 
-        //- Find the face particles and their normals (once)
+        //- Find the face particles and their normals (at the first call;
+        //  later calls return at once)
         void findNormals
         (
             const sphParticles& particles,

@@ -40,7 +40,7 @@ Foam::autoPtr<Foam::sphEffect> Foam::sphEffect::New
     const sphMaterialList& materials
 )
 {
-    const word effectType(typeOf(name, dict));
+    const word effectType(entryType(name, dict));
 
     return selectChecked<sphEffect>
     (

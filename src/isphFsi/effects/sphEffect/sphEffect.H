@@ -92,13 +92,6 @@ public:
     sphEffect(const sphEffect&) = delete;
     void operator=(const sphEffect&) = delete;
 
-    //- The type of the effect entry name: its 'type' entry, else the
-    //  entry's keyword (effects { gravity { ... } })
-    static word typeOf(const word& name, const dictionary& dict)
-    {
-        return dict.getOrDefault<word>("type", name);
-    }
-
     //- Select by the entry's keyword (or its 'type' entry)
     static autoPtr<sphEffect> New
     (

@@ -72,6 +72,29 @@ Foam::wordList Foam::joinKeys
 }
 
 
+Foam::word Foam::entryType(const word& name, const dictionary& dict)
+{
+    return dict.getOrDefault<word>("type", name);
+}
+
+
+Foam::word Foam::findEntryOfType
+(
+    const dictionary& list,
+    const word& type
+)
+{
+    for (const word& name : list.toc())
+    {
+        if (list.isDict(name) && entryType(name, list.subDict(name)) == type)
+        {
+            return name;
+        }
+    }
+    return word::null;
+}
+
+
 Foam::wordList Foam::functionObjectKeys(std::initializer_list<word> more)
 {
     // functionObject, timeFunctionObject, timeControl, regionFunctionObject

@@ -115,6 +115,15 @@ autoPtr<Base> selectChecked
     return object;
 }
 
+//- The type of the entry name of a list of named entries (effects,
+//  boundary conditions): its 'type' entry, else the entry's keyword
+//  (effects { gravity { ... } })
+word entryType(const word& name, const dictionary& dict);
+
+//- The keyword of the first sub-dictionary of list whose entryType is
+//  type, or an empty word
+word findEntryOfType(const dictionary& list, const word& type);
+
 //- The entries OpenFOAM's function-object framework reads (type, libs,
 //  region, enabled, log, the execute/write controls, time window,
 //  writeFile's) and those a function object adds

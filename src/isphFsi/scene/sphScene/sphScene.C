@@ -50,18 +50,8 @@ const Foam::dictionary& Foam::sphScene::solidStressDict
 {
     if (!sphDict.isDict("effects")) return dictionary::null;
     const dictionary& effects = sphDict.subDict("effects");
-    for (const word& name : effects.toc())
-    {
-        if
-        (
-            effects.isDict(name)
-         && sphEffect::typeOf(name, effects.subDict(name)) == "solidStress"
-        )
-        {
-            return effects.subDict(name);
-        }
-    }
-    return dictionary::null;
+    const word name(findEntryOfType(effects, "solidStress"));
+    return name.empty() ? dictionary::null : effects.subDict(name);
 }
 
 Foam::word Foam::sphScene::applyScheme(dictionary& sphDict)

@@ -47,18 +47,8 @@ Foam::dictionary& Foam::schemePreset::effectOrAdd
     const word& effectType
 )
 {
-    for (const word& name : effects.toc())
-    {
-        if
-        (
-            effects.isDict(name)
-         && effects.subDict(name).getOrDefault<word>("type", name)
-         == effectType
-        )
-        {
-            return effects.subDict(name);
-        }
-    }
+    const word name(findEntryOfType(effects, effectType));
+    if (!name.empty()) return effects.subDict(name);
     return subDictOrAdd(effects, effectType);
 }
 
