@@ -23,7 +23,8 @@ Description
         h = 1.3 dx (the solver's default), sum_b V_b grad W_ab = 0 (1e-12),
         and the first moment sum_b V_b (x_b - x_a) grad W_ab = I within 1 %
         at h = 2 dx (at 1.3 dx the lattice itself leaves 1-3 %: cubic
-        1.05 %, Wendland C2 2.6 % in 2D, computed independently).
+        1.05 %, Wendland C2 2.6 % in 2D, computed independently);
+        sphKernel::latticeSum(dx) gives the same sum of V W (1e-12).
 
 \*---------------------------------------------------------------------------*/
 
@@ -128,6 +129,9 @@ int main(int argc, char *argv[])
             if (hByDx < 1.5)
             check(mag(sumW - 1) < 0.02, kName + " " + std::to_string(nDim)
                 + "D: lattice sum of V W = " + std::to_string(sumW));
+            check(mag(k->latticeSum(dx) - sumW) < 1e-12, kName + " "
+                + std::to_string(nDim) + "D: latticeSum(dx) is that sum at h = "
+                + std::to_string(hByDx) + " dx");
             check(mag(sumG) < 1e-12/h, kName + " " + std::to_string(nDim)
                 + "D: lattice sum of V grad W vanishes");
             if (hByDx > 1.5)

@@ -46,3 +46,22 @@ void Foam::sphKernel::setNorm(const scalar s1, const scalar s2, const scalar s3)
     const scalar s = (nDim_ == 1 ? s1 : nDim_ == 2 ? s2 : s3);
     norm_ = s/pow(h_, nDim_);
 }
+
+Foam::scalar Foam::sphKernel::latticeSum(const scalar dx) const
+{
+    const label m = label(std::ceil(support()/dx));
+    const label mz = nDim_ == 3 ? m : 0;
+    scalar sum = 0;
+    for (label i = -m; i <= m; ++i)
+    {
+        for (label j = -m; j <= m; ++j)
+        {
+            for (label k = -mz; k <= mz; ++k)
+            {
+                const scalar r = dx*std::sqrt(scalar(i*i + j*j + k*k));
+                if (r < support()) sum += W(r);
+            }
+        }
+    }
+    return sum*pow(dx, nDim_);
+}

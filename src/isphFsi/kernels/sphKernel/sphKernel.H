@@ -176,6 +176,11 @@ public:
         //- W(r, h)
         scalar W(const scalar r) const { return norm_*w(r/h_); }
 
+        //- The kernel sum of a square (cubic) lattice of spacing dx about
+        //  one of its points, dx^d sum_b W(|x_b|) (self included): what a
+        //  particle inside a lattice sums; 1 within a few per mille
+        scalar latticeSum(const scalar dx) const;
+
         //- dW/dr
         scalar dWdr(const scalar r) const { return norm_*dwdq(r/h_)/h_; }
 

@@ -138,6 +138,11 @@ void Foam::pressurePoisson::classify
     const scalarField& rho = particles.rho();
     const labelList& kind = particles.kind();
     const scalar W0 = nbrs.kernel().W(0);
+    // The kernel sum a lattice gives (1.0016 for the cubic spline at
+    // hByDx 1.3 in 2D): compression is measured against it, or the
+    // density correction would push on water at rest
+    const scalar sigma0 =
+        alpha_ > 0 ? nbrs.kernel().latticeSum(particles.dx()) : 1;
 
     divR_.setSize(n);
     rhoStar_.setSize(n);
@@ -190,7 +195,7 @@ void Foam::pressurePoisson::classify
         // summation (rho_sum > rho), which stops the drift of particles
         // towards each other that the velocity divergence cannot see
         rhoStar_[i] =
-            rho[i]*(1 + dt*drho) + alpha_*max(rhoSum - rho[i], 0.0);
+            rho[i]*(1 + dt*drho) + alpha_*max(rhoSum/sigma0 - rho[i], 0.0);
         // (a solid of pressureModel projection is marked, as the surface
         // state written with the cloud, but needs no condition: its rows
         // are the step's own equation of state, solidPressureRows)
