@@ -33,22 +33,13 @@ Foam::sphEffects::particleShifting::particleShifting
     const sphMaterialList& materials
 )
 :
-    sphEffect(name, dict, materials),
-    A_(dict.getOrDefault<scalar>("coefficient", 2)),
-    maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1))
-{
-    if (A_ < 0 || maxShift_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "particleShifting: coefficient must be >= 0 and maxShift > 0"
-            << exit(FatalIOError);
-    }
-}
+    shiftingEffect(name, dict, materials, 2)
+{}
 
 void Foam::sphEffects::particleShifting::describe(Ostream& os) const
 {
     os  << "particleShifting: Fickian shifting of fluid particles (Lind et al."
-        << " 2012), D = " << A_ << " h |u| dt, tangential at the free surface";
+        << " 2012), D = " << coefficient_ << " h |u| dt, tangential at the free surface";
 }
 
 void Foam::sphEffects::particleShifting::shiftPositions
@@ -80,17 +71,7 @@ void Foam::sphEffects::particleShifting::shiftPositions
             gradC += (m[j]/rho[j])*nbrs.gradW(k);
             nearSurface = nearSurface || freeSurface[j];
         }
-        vector dr = -(A_*h*mag(U[i])*dt)*gradC;
-        if (nearSurface)
-        {
-            const scalar g = mag(gradC);
-            if (g > VSMALL)
-            {
-                const vector nrm = gradC/g;
-                dr -= (dr & nrm)*nrm;
-            }
-        }
-        const scalar d = mag(dr);
-        shift[i] = d > cap ? dr*(cap/d) : dr;
+        const vector dr(-(coefficient_*h*mag(U[i])*dt)*gradC);
+        shift[i] = limited(nearSurface ? tangential(dr, gradC) : dr, cap);
     }
 }

@@ -59,6 +59,7 @@ Usage
     \endverbatim
 
 See also
+    Foam::sphEffects::shiftingEffect
     Foam::sphEffects::particleCollisions
     doc/theory/fluidEffects.md
 
@@ -70,8 +71,7 @@ SourceFiles
 #ifndef sphEffects_particleShifting_H
 #define sphEffects_particleShifting_H
 
-#include "sphEffect.H"
-#include "dictionaryKeys.H"
+#include "shiftingEffect.H"
 
 namespace Foam
 {
@@ -80,11 +80,8 @@ namespace sphEffects
 
 class particleShifting
 :
-    public sphEffect
+    public shiftingEffect
 {
-    scalar A_;
-    scalar maxShift_;
-
 public:
 
     TypeName("particleShifting");
@@ -99,13 +96,6 @@ public:
     virtual ~particleShifting() = default;
 
     virtual void describe(Ostream& os) const;
-
-    virtual wordList keys() const
-    {
-        return joinKeys(sphEffect::keys(), {"coefficient", "maxShift"});
-    }
-
-    virtual bool shifts() const { return true; }
 
     virtual void shiftPositions
     (

@@ -32,22 +32,13 @@ Foam::sphEffects::repulsiveShifting::repulsiveShifting
     const sphMaterialList& materials
 )
 :
-    sphEffect(name, dict, materials),
-    C_(dict.getOrDefault<scalar>("coefficient", 0.1)),
-    maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1))
-{
-    if (C_ < 0 || maxShift_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "repulsiveShifting: coefficient must be >= 0 and maxShift > 0"
-            << exit(FatalIOError);
-    }
-}
+    shiftingEffect(name, dict, materials, 0.1)
+{}
 
 void Foam::sphEffects::repulsiveShifting::describe(Ostream& os) const
 {
     os  << "repulsiveShifting: inverse-square shifting of fluid particles "
-        << "(Xu et al. 2009), C = " << C_ << ", tangential at the free "
+        << "(Xu et al. 2009), C = " << coefficient_ << ", tangential at the free "
         << "surface; walls and solids push when closer than dx";
 }
 
@@ -116,19 +107,9 @@ void Foam::sphEffects::repulsiveShifting::shiftPositions
             else R += rij/(r2*r);
         }
         if (nb == 0) { shift[i] = Zero; continue; }
-        if (nearSurface)
-        {
-            const scalar g = mag(gradC);
-            if (g > VSMALL)
-            {
-                const vector nrm = gradC/g;
-                R -= (R & nrm)*nrm;
-            }
-        }
+        if (nearSurface) R = tangential(R, gradC);
         const scalar rBar = rSum/nb;
-        const vector dr((C_*alpha*rBar*rBar)*(R + Rpair));
-        const scalar d = mag(dr);
-        shift[i] = d > cap ? dr*(cap/d) : dr;
+        shift[i] = limited((coefficient_*alpha*rBar*rBar)*(R + Rpair), cap);
     }
 }
 

@@ -67,6 +67,7 @@ Usage
     \endverbatim
 
 See also
+    Foam::sphEffects::shiftingEffect
     Foam::sphEffects::particleShifting
     doc/theory/fluidEffects.md
 
@@ -78,8 +79,7 @@ SourceFiles
 #ifndef sphEffects_repulsiveShifting_H
 #define sphEffects_repulsiveShifting_H
 
-#include "sphEffect.H"
-#include "dictionaryKeys.H"
+#include "shiftingEffect.H"
 
 namespace Foam
 {
@@ -88,11 +88,8 @@ namespace sphEffects
 
 class repulsiveShifting
 :
-    public sphEffect
+    public shiftingEffect
 {
-    scalar C_;
-    scalar maxShift_;
-
 public:
 
     TypeName("repulsiveShifting");
@@ -107,13 +104,6 @@ public:
     virtual ~repulsiveShifting() = default;
 
     virtual void describe(Ostream& os) const;
-
-    virtual wordList keys() const
-    {
-        return joinKeys(sphEffect::keys(), {"coefficient", "maxShift"});
-    }
-
-    virtual bool shifts() const { return true; }
 
     virtual void shiftPositions
     (
