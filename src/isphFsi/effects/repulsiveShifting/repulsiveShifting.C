@@ -97,8 +97,8 @@ void Foam::sphEffects::repulsiveShifting::shiftPositions
             ++nb;
             // Walls and solids push only when closer than dx (at rest the
             // first layer sits dx from theirs): their far push along a
-            // floor drives the dam-break front (at L/40 a time-origin
-            // delay of 5.2 ms against 3.0 without it)
+            // floor drives the dam-break front (measured while this was
+            // built, at L/40: a time-origin delay of 5.2 ms against 3.0)
             if (r >= min(rMax, kind[j] == sphParticles::FLUID ? GREAT : rClose))
             {
                 continue;

@@ -28,9 +28,9 @@ Description
     projection cannot see (the divergence of a pair's relative velocity
     vanishes with the gradient too).  Which neighbours push:
       - water neighbours within the support, walls and solids only when
-        closer than dx (at rest the first water layer
-        sits dx from theirs, so a wall does not push water at rest; their
-        far push along a floor drives the dam-break front);
+        closer than dx (at rest the first water layer sits dx from theirs,
+        so a wall does not push water at rest; their far push along a
+        floor drives the dam-break front);
       - a free-surface particle: only neighbours closer than dx (its
         missing half support would push it out);
       - at and next to the free surface only the tangential part is kept
@@ -54,9 +54,10 @@ Usage
         coefficient | C in dr = C alpha ..., >= 0        | no       | 0.1
         maxShift    | largest shift, a fraction of dx    | no       | 0.1
     \endtable
-    (type defaults to the entry's name.)  Xu et al. used C = 0.01-0.1; 0.1
-    keeps the closed dam break at L/40 ordered to 2 s (closest pair >= 0.5 dx
-    with densityCorrection 0.02, doc/theory/fluidEffects.md).
+    (type defaults to the entry's name.)  Xu et al. used C = 0.01-0.1.  With
+    0.1 and densityCorrection 0.015 the closed dam break at L/40 stays
+    ordered to 2 s (closest pair 0.445 dx); 0.01 and 0.02 fail by single
+    free-surface pairs (doc/theory/fluidEffects.md).
 
     References:
     \verbatim
