@@ -249,8 +249,9 @@ Foam::label Foam::sphScene::buildParticles()
 void Foam::sphScene::checkReadSpacing() const
 {
     // The particles' number density against the lattice's: sigma_i =
-    // dx^d sum_j W_ij (self included) is 1 inside a lattice at spacing
-    // dx, and a cloud at spacing s gives about (dx/s)^d.  The 90th
+    // dx^d sum_j W_ij (self included) over the same sum inside a lattice
+    // at spacing dx (sphKernel::latticeSum) is 1 there, and a cloud at
+    // spacing s gives about (dx/s)^d.  The 90th
     // percentile takes the inside of the cloud (free-surface particles
     // have fewer neighbours).  Clumped water raises it a little (pairs
     // closer than dx): 1.11-1.14 in the L/20 dam break from 0.3 to 1 s,
@@ -260,7 +261,7 @@ void Foam::sphScene::checkReadSpacing() const
     // 3D): the band 0.7-1.4 tells them apart.
     neighbourList nbrs(kernel_());
     nbrs.build(particles_.x(), nDim_);
-    const scalar vol = pow(dx_, nDim_);
+    const scalar vol = pow(dx_, nDim_)/kernel_->latticeSum(dx_);
     const scalar Wself = kernel_->W(0);
     List<scalar> sigma(particles_.size());
     forAll(sigma, i)
@@ -274,7 +275,7 @@ void Foam::sphScene::checkReadSpacing() const
     std::nth_element(sigma.begin(), sigma.begin() + k90, sigma.end());
     const scalar density = sigma[k90];
     Info<< "    number density " << density << " of a lattice at "
-        << "particleSpacing (90th percentile of dx^d sum W)" << nl;
+        << "particleSpacing (90th percentile of dx^d sum W over the lattice's)" << nl;
     if (density < 0.7 || density > 1.4)
     {
         FatalIOErrorInFunction(dict_)
