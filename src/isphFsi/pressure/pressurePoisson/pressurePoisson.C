@@ -138,9 +138,10 @@ void Foam::pressurePoisson::classify
     const scalarField& rho = particles.rho();
     const labelList& kind = particles.kind();
     const scalar W0 = nbrs.kernel().W(0);
-    // The kernel sum a lattice gives (1.0016 for the cubic spline at
-    // hByDx 1.3 in 2D): compression is measured against it, or the
-    // density correction would push on water at rest
+    // The kernel sum a lattice gives (at hByDx 1.3 in 2D: cubic spline
+    // 0.99995, Wendland C2 1.0105): compression is measured against it,
+    // or the density correction would push on water at rest (Wendland)
+    // or wait for a compression the lattice's own deficit hides
     const scalar sigma0 =
         alpha_ > 0 ? nbrs.kernel().latticeSum(particles.dx()) : 1;
 
